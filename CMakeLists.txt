@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.22)
+project(dgp_lab VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(DGP_CHECKED "Check every handle use (range, erased, same mesh) and throw on a bad one" OFF)
+option(DGP_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
+option(DGP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(DGP_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(DGP_BUILD_BENCH "Build the Google Benchmark programs (bench/)" OFF)
+option(DGP_BUILD_VIEWER "Build the GLFW + Dear ImGui viewer (src/viewer)" OFF)
+
+# Every dependency is a Debian package; nothing is vendored or downloaded.
+find_package(glm REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(tinyobjloader REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+add_library(dgp_options INTERFACE)
+target_compile_options(dgp_options INTERFACE -Wall -Wextra -Wpedantic
+                       $<$<BOOL:${DGP_WERROR}>:-Werror>)
+target_compile_definitions(dgp_options INTERFACE $<$<BOOL:${DGP_CHECKED}>:DGP_CHECKED>)
+if(DGP_SANITIZE)
+  target_compile_options(dgp_options INTERFACE -fsanitize=address,undefined
+                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(dgp_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_subdirectory(src)
+
+if(DGP_BUILD_TESTS)
+  find_package(Catch2 2.13 REQUIRED)
+  find_package(OpenMesh REQUIRED)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(DGP_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  find_package(OpenMesh REQUIRED)
+  add_subdirectory(bench)
+endif()
