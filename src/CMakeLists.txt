@@ -1,6 +1,18 @@
 add_library(dgp_mesh
   mesh/mesh.cpp
   mesh/gc.cpp
+  mesh/soup.cpp
+  mesh/builder.cpp
+  mesh/validate.cpp
+  mesh/validate_local.cpp
+  mesh/describe.cpp
+  mesh/io.cpp
+  mesh/obj.cpp
+  mesh/off.cpp
+  mesh/ply.cpp
+  mesh/primitives.cpp
+  mesh/geometry.cpp
+  mesh/quality.cpp
 )
 target_include_directories(dgp_mesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dgp_mesh PUBLIC glm::glm dgp_options PRIVATE tinyobjloader::tinyobjloader_double)

@@ -135,7 +135,7 @@ Mesh& Mesh::operator=(Mesh&& other) noexcept = default;
 
 bool Mesh::has_garbage() const { return erased_[0] + erased_[2] + erased_[3] > 0; }
 
-std::vector<Halfedge> Mesh::boundary_loops() {
+std::vector<Halfedge> Mesh::boundary_loops() const {
   std::vector<bool> seen(halfedges_.size(), false);
   std::vector<Halfedge> loops;
   for (Index h = 0; h < halfedges_.size(); ++h) {

@@ -93,8 +93,19 @@ class Mesh {
   Edge edge(Index i) { return {this, i}; }
   Face face(Index i) { return {this, i}; }
 
+  // Read-only navigation of a const mesh. Handles carry a non-const pointer, so code that
+  // holds a const Mesh& promises not to call setters on them.
+  VertexRange vertices() const;
+  HalfedgeRange halfedges() const;
+  EdgeRange edges() const;
+  FaceRange faces() const;
+  Vertex vertex(Index i) const { return {const_cast<Mesh*>(this), i}; }
+  Halfedge halfedge(Index i) const { return {const_cast<Mesh*>(this), i}; }
+  Edge edge(Index i) const { return {const_cast<Mesh*>(this), i}; }
+  Face face(Index i) const { return {const_cast<Mesh*>(this), i}; }
+
   // One boundary halfedge per boundary loop, in index order [O(H)].
-  std::vector<Halfedge> boundary_loops();
+  std::vector<Halfedge> boundary_loops() const;
 
   // Allocation. New records are unset (kNoIndex) until the caller links them.
   Vertex new_vertex(const glm::dvec3& position);

@@ -278,6 +278,10 @@ inline VertexRange Mesh::vertices() { return VertexRange(this); }
 inline HalfedgeRange Mesh::halfedges() { return HalfedgeRange(this); }
 inline EdgeRange Mesh::edges() { return EdgeRange(this); }
 inline FaceRange Mesh::faces() { return FaceRange(this); }
+inline VertexRange Mesh::vertices() const { return VertexRange(const_cast<Mesh*>(this)); }
+inline HalfedgeRange Mesh::halfedges() const { return HalfedgeRange(const_cast<Mesh*>(this)); }
+inline EdgeRange Mesh::edges() const { return EdgeRange(const_cast<Mesh*>(this)); }
+inline FaceRange Mesh::faces() const { return FaceRange(const_cast<Mesh*>(this)); }
 
 inline std::size_t Mesh::slots(ElementKind kind) const {
   switch (kind) {
