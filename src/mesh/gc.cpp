@@ -55,6 +55,7 @@ Remap Mesh::garbage_collection() {
   registries_[int(ElementKind::Halfedge)].compact_all(halfedge_remap, 2 * ne);
   registries_[int(ElementKind::Edge)].compact_all(remap.edge, ne);
   registries_[int(ElementKind::Face)].compact_all(remap.face, nf);
+  if (observer_) observer_->after_garbage_collection();
   return remap;
 }
 

@@ -37,7 +37,8 @@ class MeshObserver {
   virtual ~MeshObserver() = default;
   virtual void before_write(ElementKind kind, Index index) = 0;
   virtual void after_allocate(ElementKind kind, Index index) = 0;
-  virtual void before_garbage_collection() {}
+  virtual void before_garbage_collection() {}  // a journal saves the whole before-image
+  virtual void after_garbage_collection() {}
 };
 
 // Index remap returned by garbage_collection(): old index -> new index, kNoIndex if erased.

@@ -1,0 +1,64 @@
+#pragma once
+// A Track is the table of one side's assignment functions: the student's stubs
+// (dgp::student) or the reference solutions (dgp::reference). Both tables are generated
+// from the single list below, so the two sides cannot drift apart: a definition whose
+// signature differs from its declared type fails to compile or to link.
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "assignment/local_ops.h"
+#include "mesh/errors.h"
+
+// X(Type, function): every assignment function. Later assignments append to this list.
+#define DGP_ASSIGNMENT_FUNCTIONS(X) \
+  X(FlipEdge, flip_edge)            \
+  X(SplitEdge, split_edge)          \
+  X(CollapseEdge, collapse_edge)    \
+  X(TriangulateFace, triangulate_face) \
+  X(CollapseFace, collapse_face)    \
+  X(DissolveEdge, dissolve_edge)    \
+  X(ExtrudeFace, extrude_face)
+
+#define DGP_DECLARE_FUNCTION(Type, function) Type function;
+#define DGP_TRACK_MEMBER(Type, function) Type* function = nullptr;
+
+namespace dgp {
+
+// Thrown by every stub: "flip_edge is not implemented yet (handout A1 §2)".
+class NotImplemented : public Error {
+ public:
+  NotImplemented(std::string function, std::string section)
+      : Error(function + " is not implemented yet (handout " + section + ")"),
+        function_(std::move(function)) {}
+  const std::string& function() const { return function_; }
+
+ private:
+  std::string function_;
+};
+
+namespace student {
+DGP_ASSIGNMENT_FUNCTIONS(DGP_DECLARE_FUNCTION)
+}
+namespace reference {
+DGP_ASSIGNMENT_FUNCTIONS(DGP_DECLARE_FUNCTION)
+}
+
+struct Track {
+  std::string_view name;  // "student" or "reference"
+  DGP_ASSIGNMENT_FUNCTIONS(DGP_TRACK_MEMBER)
+};
+
+// The tables linked into this program. A side whose library is not linked is absent.
+const Track& student_track();
+const Track& reference_track();
+
+// The track named `name` ("student" | "reference"). \throw InvalidInput otherwise, or when
+// that side is not linked into this program.
+const Track& track_named(std::string_view name);
+// The build's default side (CMake option DGP_DEFAULT_TRACK).
+const Track& default_track();
+
+}  // namespace dgp
