@@ -27,8 +27,11 @@ target_compile_options(dgp_options INTERFACE -Wall -Wextra -Wpedantic
                        $<$<BOOL:${DGP_WERROR}>:-Werror>)
 target_compile_definitions(dgp_options INTERFACE $<$<BOOL:${DGP_CHECKED}>:DGP_CHECKED>)
 if(DGP_SANITIZE)
+  # GCC 12 reports false -Wmaybe-uninitialized inside <regex> (used by Catch2) when the
+  # sanitizers are on at -O2; the other builds keep the warning.
   target_compile_options(dgp_options INTERFACE -fsanitize=address,undefined
-                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer
+                         -Wno-maybe-uninitialized)
   target_link_options(dgp_options INTERFACE -fsanitize=address,undefined)
 endif()
 

@@ -3,14 +3,20 @@ add_library(dgp_mesh
   mesh/gc.cpp
   mesh/soup.cpp
   mesh/builder.cpp
+  mesh/builder_checks.cpp
+  mesh/builder_messages.cpp
   mesh/validate.cpp
   mesh/validate_local.cpp
+  mesh/validate_checks.cpp
+  mesh/validate_fast.cpp
   mesh/describe.cpp
   mesh/io.cpp
   mesh/obj.cpp
   mesh/off.cpp
   mesh/ply.cpp
+  mesh/ply_header.cpp
   mesh/primitives.cpp
+  mesh/primitives_catalog.cpp
   mesh/geometry.cpp
   mesh/quality.cpp
 )

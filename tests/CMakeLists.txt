@@ -10,10 +10,41 @@ function(dgp_add_test name)
 endfunction()
 
 dgp_add_test(mesh_core_test mesh_core_test.cpp)
-dgp_add_test(builder_test builder_test.cpp)
-dgp_add_test(validate_test validate_test.cpp)
-dgp_add_test(io_test io_test.cpp)
+dgp_add_test(builder_test builder_test.cpp builder_fuzz_test.cpp)
+dgp_add_test(validate_test validate_test.cpp validate_local_test.cpp)
+dgp_add_test(io_test io_test.cpp io_bad_input_test.cpp)
 dgp_add_test(primitives_test primitives_test.cpp)
 dgp_add_test(geometry_test geometry_test.cpp)
+dgp_add_test(quality_test quality_test.cpp)
 dgp_add_test(journal_test journal_test.cpp)
 target_link_libraries(journal_test PRIVATE dgp_journal)
+
+# Assignment tests run on one track. In the instructor's tree (reference/ present) they run
+# on the reference, which must pass them all, and a second build on the stubs is checked
+# to fail every test cleanly (NotImplemented, never a crash). In the student release they
+# run on the student's track.
+function(dgp_add_track_test name track)
+  dgp_add_test(${name} ${ARGN})
+  target_compile_definitions(${name} PRIVATE DGP_TEST_TRACK="${track}")
+  target_link_libraries(${name} PRIVATE dgp_${track})
+endfunction()
+
+function(dgp_add_stub_check name)
+  add_executable(${name}_on_stubs test_main.cpp ${ARGN})
+  target_link_libraries(${name}_on_stubs PRIVATE dgp_mesh Catch2::Catch2 dgp_student)
+  target_compile_definitions(${name}_on_stubs PRIVATE DGP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             DGP_TEST_TRACK="student")
+  add_test(NAME "${name}: stubs fail cleanly"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stubs_fail_cleanly.sh $<TARGET_FILE:${name}_on_stubs>)
+endfunction()
+
+set(local_ops_sources local_ops_test.cpp local_ops_random_test.cpp)
+if(TARGET dgp_reference)
+  dgp_add_track_test(local_ops_test reference ${local_ops_sources})
+  dgp_add_stub_check(local_ops_test ${local_ops_sources})
+  dgp_add_track_test(ops_test reference ops_test.cpp)
+  target_link_libraries(ops_test PRIVATE dgp_student)
+else()
+  dgp_add_track_test(local_ops_test student ${local_ops_sources})
+endif()
+add_subdirectory(cli)

@@ -7,19 +7,20 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "assignment/local_ops.h"
 #include "mesh/errors.h"
 
 // X(Type, function): every assignment function. Later assignments append to this list.
-#define DGP_ASSIGNMENT_FUNCTIONS(X) \
-  X(FlipEdge, flip_edge)            \
-  X(SplitEdge, split_edge)          \
-  X(CollapseEdge, collapse_edge)    \
+#define DGP_ASSIGNMENT_FUNCTIONS(X)    \
+  X(FlipEdge, flip_edge)               \
+  X(SplitEdge, split_edge)             \
+  X(CollapseEdge, collapse_edge)       \
   X(TriangulateFace, triangulate_face) \
-  X(CollapseFace, collapse_face)    \
-  X(DissolveEdge, dissolve_edge)    \
+  X(CollapseFace, collapse_face)       \
+  X(DissolveEdge, dissolve_edge)       \
   X(ExtrudeFace, extrude_face)
 
 #define DGP_DECLARE_FUNCTION(Type, function) Type function;
@@ -51,14 +52,22 @@ struct Track {
   DGP_ASSIGNMENT_FUNCTIONS(DGP_TRACK_MEMBER)
 };
 
-// The tables linked into this program. A side whose library is not linked is absent.
+// The tables linked into this program. A side whose library is not linked is absent:
+// its accessor throws InvalidInput, like track_named().
 const Track& student_track();
 const Track& reference_track();
 
-// The track named `name` ("student" | "reference"). \throw InvalidInput otherwise, or when
-// that side is not linked into this program.
+// The track named `name` ("student" | "reference"). \throw InvalidInput for another name,
+// or when that side is not linked into this program [O(1)].
 const Track& track_named(std::string_view name);
-// The build's default side (CMake option DGP_DEFAULT_TRACK).
+// The build's default side (CMake option DGP_DEFAULT_TRACK). \throw as track_named().
 const Track& default_track();
+// Names of the sides linked into this program, in registration order.
+std::vector<std::string_view> linked_tracks();
+
+// Adds a side's table to the registry; called once per side, during static
+// initialisation, by the registrar compiled into that side's object library
+// (src/assignment/track_side.cpp). A second table with the same name is ignored.
+void register_track(const Track& track);
 
 }  // namespace dgp

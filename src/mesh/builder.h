@@ -58,9 +58,12 @@ struct BuildResult {
 };
 
 // Every problem of the soup, without building anything [O(corners log corners)].
+// \throw InvalidInput if face_begin does not partition corners or the soup is too large
+// for 32-bit indices (a broken container, not a surface problem).
 std::vector<BuildProblem> check_soup(const PolygonSoup& soup, const BuildOptions& options = {});
 
-// \throw BuildError listing every problem (up to options.max_problems).
+// \throw BuildError listing every problem (up to options.max_problems); InvalidInput as
+// check_soup.
 BuildResult build_mesh(const PolygonSoup& soup, const BuildOptions& options = {});
 
 // Shorthand for build_mesh(soup).mesh.

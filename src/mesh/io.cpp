@@ -1,0 +1,300 @@
+// Format dispatch and the checks every format shares: the file itself (missing, directory,
+// permissions, empty), the soup handed to a writer, and turning a BuildError into an
+// IOError. The text-scanning helpers shared by the readers are at the end.
+
+#include "mesh/io.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <memory>
+
+#include "mesh/io_detail.h"
+
+namespace dgp {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct FileCloser {
+  void operator()(std::FILE* f) const { std::fclose(f); }
+};
+using FilePtr = std::unique_ptr<std::FILE, FileCloser>;
+
+std::string errno_text(int err) { return std::strerror(err); }
+
+// Refuses what is not a regular file before opening it: a FIFO or a device would block
+// or never end, and a directory "opens" on some systems.
+void check_readable_path(const std::string& path) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (ec || !fs::exists(st)) {
+    throw IOError(path, "", ec && ec != std::errc::no_such_file_or_directory
+                                ? "cannot access file (" + ec.message() + ")"
+                                : "no such file");
+  }
+  if (fs::is_directory(st)) throw IOError(path, "", "is a directory, not a mesh file");
+  if (!fs::is_regular_file(st)) throw IOError(path, "", "not a regular file");
+}
+
+// Reads in chunks until end of file, so memory follows the bytes actually there.
+std::string load_file(const std::string& path) {
+  FilePtr file(std::fopen(path.c_str(), "rb"));
+  if (!file) throw IOError(path, "", "cannot open file (" + errno_text(errno) + ")");
+  std::string bytes;
+  char chunk[1 << 16];
+  std::size_t got = 0;
+  while ((got = std::fread(chunk, 1, sizeof chunk, file.get())) > 0) bytes.append(chunk, got);
+  if (std::ferror(file.get())) {
+    throw IOError(path, "", "read error (" + errno_text(errno) + ")");
+  }
+  if (bytes.empty()) throw IOError(path, "", "file is empty");
+  return bytes;
+}
+
+void store_file(const std::string& path, const std::string& bytes) {
+  FilePtr file(std::fopen(path.c_str(), "wb"));
+  if (!file) throw IOError(path, "", "cannot open file for writing (" + errno_text(errno) + ")");
+  const bool is_written = std::fwrite(bytes.data(), 1, bytes.size(), file.get()) == bytes.size();
+  const int err = errno;
+  const bool is_closed = std::fclose(file.release()) == 0;
+  if (!is_written || !is_closed) {
+    throw IOError(path, "", "write failed (" + errno_text(is_written ? errno : err) + ")");
+  }
+}
+
+// A writer only gets soups whose file would read back: ranges, degrees, finite numbers.
+void check_writable_soup(const PolygonSoup& soup) {
+  const auto& fb = soup.face_begin;
+  if (fb.empty() || fb.front() != 0 || fb.back() != soup.corners.size() ||
+      !std::is_sorted(fb.begin(), fb.end())) {
+    throw InvalidInput("write_soup: face_begin is not a valid offset table");
+  }
+  for (std::size_t v = 0; v < soup.positions.size(); ++v) {
+    const glm::dvec3& p = soup.positions[v];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+      throw InvalidInput("write_soup: vertex " + std::to_string(v) + " has a non-finite coordinate");
+    }
+  }
+  for (std::size_t f = 0; f < soup.n_faces(); ++f) {
+    const auto face = soup.face(f);
+    if (face.size() < 3) {
+      throw InvalidInput("write_soup: face " + std::to_string(f) + " has " +
+                         std::to_string(face.size()) + " corners (at least 3 needed)");
+    }
+    for (Index i : face) {
+      if (i >= soup.positions.size()) {
+        throw InvalidInput("write_soup: face " + std::to_string(f) + " names vertex " +
+                           std::to_string(i) + " (the soup has " +
+                           std::to_string(soup.positions.size()) + ")");
+      }
+    }
+  }
+}
+
+// The path is checked, then the extension, and only then is the file read.
+detail::SoupRead read_any(const std::string& path) {
+  check_readable_path(path);
+  const MeshFormat format = format_from_path(path);
+  const std::string bytes = load_file(path);
+  switch (format) {
+    case MeshFormat::Obj: return detail::read_obj(bytes, path);
+    case MeshFormat::Off: return detail::read_off(bytes, path);
+    case MeshFormat::PlyAscii:
+    case MeshFormat::PlyBinary: return detail::read_ply(bytes, path);
+  }
+  throw IOError(path, "", "unknown mesh format");
+}
+
+// "face 12: edge (3, 4) ..." -> where "face 12", what "non-manifold edge: edge (3, 4) ...".
+IOError to_io_error(const std::string& file, const BuildError& error,
+                    const std::vector<std::size_t>& face_lines) {
+  if (error.problems().empty()) return IOError(file, "", error.what());
+  const BuildProblem& first = error.problems().front();
+  std::string where;
+  if (first.face != kNoIndex) {
+    where = "face " + std::to_string(first.face);
+  } else if (first.vertex != kNoIndex) {
+    where = "vertex " + std::to_string(first.vertex);
+  }
+  std::string what = first.message;
+  if (!where.empty() && what.starts_with(where + ": ")) what.erase(0, where.size() + 2);
+  const std::string name = problem_name(first.kind);
+  if (what.find(name) == std::string::npos) what = name + ": " + what;
+  if (first.face != kNoIndex && first.face < face_lines.size()) {
+    what += " (line " + std::to_string(face_lines[first.face]) + ")";
+  }
+  const std::size_t more = error.total() > 0 ? error.total() - 1 : 0;
+  if (more > 0) {
+    what += " (and " + std::to_string(more) + (more == 1 ? " more problem)" : " more problems)");
+  }
+  return IOError(file, where, what);
+}
+
+}  // namespace
+
+MeshFormat format_from_path(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext == ".obj") return MeshFormat::Obj;
+  if (ext == ".off") return MeshFormat::Off;
+  if (ext == ".ply") return MeshFormat::PlyBinary;
+  throw IOError(path, "", "unknown extension " + (ext.empty() ? std::string("(none)") : "'" + ext + "'") +
+                              " (expected .obj, .off or .ply)");
+}
+
+PolygonSoup read_soup(const std::string& path) { return read_any(path).soup; }
+
+void write_soup(const PolygonSoup& soup, const std::string& path, std::optional<MeshFormat> format) {
+  const MeshFormat fmt = format ? *format : format_from_path(path);
+  check_writable_soup(soup);
+  std::string bytes;
+  switch (fmt) {
+    case MeshFormat::Obj: bytes = detail::write_obj(soup); break;
+    case MeshFormat::Off: bytes = detail::write_off(soup); break;
+    case MeshFormat::PlyAscii: bytes = detail::write_ply(soup, false); break;
+    case MeshFormat::PlyBinary: bytes = detail::write_ply(soup, true); break;
+  }
+  store_file(path, bytes);
+}
+
+BuildResult read_mesh(const std::string& path, const BuildOptions& options) {
+  const detail::SoupRead read = read_any(path);
+  try {
+    return build_mesh(read.soup, options);
+  } catch (const BuildError& error) {
+    throw to_io_error(path, error, read.face_lines);
+  }
+}
+
+void write_mesh(const Mesh& mesh, const std::string& path, std::optional<MeshFormat> format) {
+  write_soup(to_soup(mesh), path, format);
+}
+
+// ---- shared text helpers ----
+
+namespace detail {
+
+bool LineCursor::next(std::string_view& line) {
+  if (pos_ >= text_.size()) return false;
+  const std::size_t end = text_.find_first_of("\r\n", pos_);
+  if (end == std::string_view::npos) {
+    line = text_.substr(pos_);
+    pos_ = text_.size();
+  } else {
+    line = text_.substr(pos_, end - pos_);
+    pos_ = end + 1;
+    if (text_[end] == '\r' && pos_ < text_.size() && text_[pos_] == '\n') ++pos_;
+  }
+  ++line_;
+  return true;
+}
+
+bool next_token(std::string_view& rest, std::string_view& token) {
+  const std::size_t begin = rest.find_first_not_of(" \t");
+  if (begin == std::string_view::npos) {
+    rest = {};
+    return false;
+  }
+  const std::size_t end = std::min(rest.find_first_of(" \t", begin), rest.size());
+  token = rest.substr(begin, end - begin);
+  rest.remove_prefix(end);
+  return true;
+}
+
+std::vector<std::string_view> split_tokens(std::string_view line) {
+  std::vector<std::string_view> tokens;
+  std::string_view token;
+  while (next_token(line, token)) tokens.push_back(token);
+  return tokens;
+}
+
+std::string find_control_byte(std::string_view line) {
+  for (char c : line) {
+    const auto u = static_cast<unsigned char>(c);
+    if ((u < 0x20 && u != '\t') || u == 0x7f) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "0x%02x", u);
+      return buf;
+    }
+  }
+  return {};
+}
+
+NumberParse parse_double(std::string_view token, double& out) {
+  if (!token.empty() && token.front() == '+') {
+    token.remove_prefix(1);
+    if (!token.empty() && token.front() == '-') return NumberParse::NotANumber;
+  }
+  if (token.empty()) return NumberParse::NotANumber;
+  const char* end = token.data() + token.size();
+  const auto [ptr, ec] = std::from_chars(token.data(), end, out, std::chars_format::general);
+  if (ec == std::errc::invalid_argument || ptr != end) return NumberParse::NotANumber;
+  if (ec == std::errc::result_out_of_range) {
+    // Overflow is infinite; underflow (a negative exponent) is a zero, as strtod gives.
+    const std::size_t e = token.find_first_of("eE");
+    if (e == std::string_view::npos || e + 1 >= token.size() || token[e + 1] != '-') {
+      out = token.front() == '-' ? -HUGE_VAL : HUGE_VAL;
+      return NumberParse::NotFinite;
+    }
+    out = token.front() == '-' ? -0.0 : 0.0;
+    return NumberParse::Ok;
+  }
+  return std::isfinite(out) ? NumberParse::Ok : NumberParse::NotFinite;
+}
+
+bool parse_int(std::string_view token, std::int64_t& out) {
+  if (!token.empty() && token.front() == '+') token.remove_prefix(1);
+  if (token.empty() || token.front() == '+') return false;
+  const char* end = token.data() + token.size();
+  const auto [ptr, ec] = std::from_chars(token.data(), end, out);
+  return ec == std::errc() && ptr == end;
+}
+
+bool parse_uint(std::string_view token, std::uint64_t& out) {
+  if (!token.empty() && token.front() == '+') token.remove_prefix(1);
+  if (token.empty() || token.front() == '+' || token.front() == '-') return false;
+  const char* end = token.data() + token.size();
+  const auto [ptr, ec] = std::from_chars(token.data(), end, out);
+  return ec == std::errc() && ptr == end;
+}
+
+void append_double(std::string& out, double value) {
+  char buf[32];
+  const auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, value);
+  out.append(buf, ec == std::errc() ? ptr : buf);
+}
+
+void append_uint(std::string& out, std::uint64_t value) {
+  char buf[24];
+  const auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, value);
+  out.append(buf, ec == std::errc() ? ptr : buf);
+}
+
+std::string count_of(std::uint64_t n, const char* noun) {
+  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
+
+std::string quote(std::string_view token) {
+  constexpr std::size_t kMax = 24;
+  std::string out = "'";
+  for (char c : token.substr(0, kMax)) {
+    const auto u = static_cast<unsigned char>(c);
+    out += (u < 0x20 || u >= 0x7f) ? '?' : c;
+  }
+  if (token.size() > kMax) out += "...";
+  return out + "'";
+}
+
+std::string_view skip_bom(std::string_view text) {
+  return text.starts_with("\xEF\xBB\xBF") ? text.substr(3) : text;
+}
+
+}  // namespace detail
+}  // namespace dgp

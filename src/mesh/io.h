@@ -20,6 +20,9 @@ MeshFormat format_from_path(const std::string& path);
 
 // \throw IOError naming the file and line/element.
 PolygonSoup read_soup(const std::string& path);
+// Positions are written exactly (shortest round-trip decimals, or binary doubles) [O(size)].
+// \throw IOError if the file cannot be written; InvalidInput for a soup whose file would not
+// read back (an index out of range, a face of fewer than 3 corners, a non-finite position).
 void write_soup(const PolygonSoup& soup, const std::string& path,
                 std::optional<MeshFormat> format = std::nullopt);
 

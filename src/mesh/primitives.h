@@ -1,6 +1,7 @@
 #pragma once
 // Generated meshes for tests, demos and the notes' lessons. All counter-clockwise seen
-// from outside, deterministic, and valid by construction.
+// from outside, deterministic, and valid by construction. Each throws InvalidInput for a
+// count below its minimum or a request of more than 2^21 faces [O(faces)].
 
 #include <cstdint>
 #include <map>
@@ -17,15 +18,21 @@ Mesh icosphere(int levels);                            // 20 * 4^levels triangle
 Mesh uv_sphere(int slices, int stacks);                // triangle caps, quad bands
 Mesh torus(int major_segments, int minor_segments, double major_radius = 1.0,
            double minor_radius = 0.35);                // quads, genus 1
+// Unit square [0, 1]^2 at z = 0; triangles split each cell along (i, j) -> (i + 1, j + 1).
 Mesh grid(int nx, int ny, bool triangles = true);      // unit square, one boundary loop
+// Unit disk at z = 0 whose ring k (radius k / rings) has k * sectors vertices.
 Mesh disk(int rings, int sectors);                     // triangles, one boundary loop
+// Radius 1 around the z axis, z in [-0.5, 0.5]; the lantern has the same dimensions.
 Mesh cylinder(int slices, int stacks, bool triangles = false);  // open: two boundary loops
-// The Schwarz lantern: a cylinder of `stacks` rings of `slices` alternately rotated
-// triangles; its area does not converge to the cylinder's as both grow at the wrong rates.
+// The Schwarz lantern: `stacks` bands of triangles between stacks + 1 rings of `slices`
+// vertices, each ring rotated half a step; its area does not converge to the cylinder's
+// when stacks grow faster than slices squared.
 Mesh schwarz_lantern(int slices, int stacks);
 
 // Moves every vertex by a seeded uniform offset of at most `fraction` of its shortest
-// incident edge, so the mesh stays embedded for fraction < 0.5.
+// incident edge, so the mesh stays embedded for fraction < 0.5. The offsets (uniform in a
+// ball) come from std::mt19937_64's raw draws, so every standard library gives the same mesh.
+// Connectivity is unchanged. \throw InvalidInput unless 0 <= fraction <= 1 [O(V + E)].
 void jitter(Mesh& mesh, double fraction, std::uint64_t seed);
 
 // Name-driven construction for the command line and scene files.

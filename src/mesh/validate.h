@@ -65,11 +65,12 @@ struct ValidationReport {
 ValidationReport validate(const Mesh& mesh, const ValidateOptions& options = {});
 
 // Elements to check locally; validate_local also checks their immediate neighbours.
+// Example: validate_local(mesh, {.edges = {e.index()}})  (the "= {}" keeps -Wextra quiet)
 struct LocalRegion {
-  std::vector<Index> vertices;
-  std::vector<Index> halfedges;
-  std::vector<Index> edges;
-  std::vector<Index> faces;
+  std::vector<Index> vertices = {};
+  std::vector<Index> halfedges = {};
+  std::vector<Index> edges = {};
+  std::vector<Index> faces = {};
 };
 
 // The same checks restricted to a region and its one-ring [O(size of the neighbourhood)].

@@ -1,0 +1,217 @@
+#include "assignment/ops.h"
+
+#include <algorithm>
+#include <exception>
+
+#include "mesh/validate.h"
+
+namespace dgp {
+
+// Sits between the mesh and the journal: while an operation runs it notes every record
+// the operation touches (with its before-image, to check refusals and to validate the
+// neighbourhood), and it forwards every notification to the journal.
+class Ops::Recorder final : public MeshObserver {
+ public:
+  Recorder(Mesh& mesh, MeshObserver* forward) : mesh_(mesh), forward_(forward) {}
+
+  void start() {
+    active_ = true;
+    touched_.clear();
+    halfedges_before_.clear();
+    vertices_before_.clear();
+    faces_before_.clear();
+  }
+  void stop() { active_ = false; }
+
+  void before_write(ElementKind kind, Index index) override {
+    if (active_ && !seen(kind, index)) save(kind, index);
+    if (forward_) forward_->before_write(kind, index);
+  }
+  void after_allocate(ElementKind kind, Index index) override {
+    if (active_) touched_.push_back({kind, index});
+    if (forward_) forward_->after_allocate(kind, index);
+  }
+  void before_garbage_collection() override {
+    if (forward_) forward_->before_garbage_collection();
+  }
+  void after_garbage_collection() override {
+    if (forward_) forward_->after_garbage_collection();
+  }
+
+  // The records the operation wrote whose values differ from before.
+  std::vector<ElementRef> changed() const;
+  LocalRegion region() const;
+  bool allocated() const;
+  MeshObserver* forward() const { return forward_; }
+
+ private:
+  bool seen(ElementKind kind, Index index) const {
+    return std::find(touched_.begin(), touched_.end(), ElementRef{kind, index}) != touched_.end();
+  }
+  void save(ElementKind kind, Index index) {
+    touched_.push_back({kind, index});
+    if (kind == ElementKind::Halfedge) halfedges_before_.push_back(mesh_.halfedge_record(index));
+    if (kind == ElementKind::Vertex)
+      vertices_before_.push_back({mesh_.vertex_halfedge(index), mesh_.vertex_position(index)});
+    if (kind == ElementKind::Face) faces_before_.push_back(mesh_.face_halfedge(index));
+  }
+
+  struct VertexImage {
+    Index halfedge;
+    glm::dvec3 position;
+  };
+  Mesh& mesh_;
+  MeshObserver* forward_;
+  bool active_ = false;
+  std::vector<ElementRef> touched_;  // in first-touch order; one operation touches few
+  std::vector<HalfedgeRecord> halfedges_before_;
+  std::vector<VertexImage> vertices_before_;
+  std::vector<Index> faces_before_;
+};
+
+std::vector<ElementRef> Ops::Recorder::changed() const {
+  std::vector<ElementRef> changed;
+  std::size_t h = 0, v = 0, f = 0;
+  for (const ElementRef& ref : touched_) {
+    bool differs = true;  // allocations always count as a change
+    if (ref.kind == ElementKind::Halfedge && h < halfedges_before_.size())
+      differs = !(mesh_.halfedge_record(ref.index) == halfedges_before_[h++]);
+    else if (ref.kind == ElementKind::Vertex && v < vertices_before_.size()) {
+      const VertexImage& before = vertices_before_[v++];
+      differs = mesh_.vertex_halfedge(ref.index) != before.halfedge ||
+                mesh_.vertex_position(ref.index) != before.position;
+    } else if (ref.kind == ElementKind::Face && f < faces_before_.size())
+      differs = mesh_.face_halfedge(ref.index) != faces_before_[f++];
+    if (differs) changed.push_back(ref);
+  }
+  return changed;
+}
+
+LocalRegion Ops::Recorder::region() const {
+  LocalRegion region;
+  for (const ElementRef& ref : touched_) {
+    switch (ref.kind) {
+      case ElementKind::Vertex: region.vertices.push_back(ref.index); break;
+      case ElementKind::Halfedge: region.halfedges.push_back(ref.index); break;
+      case ElementKind::Edge: region.edges.push_back(ref.index); break;
+      case ElementKind::Face: region.faces.push_back(ref.index); break;
+    }
+  }
+  return region;
+}
+
+Ops::Ops(Mesh& mesh, OpsOptions options)
+    : mesh_(mesh),
+      options_(options),
+      track_(options.track ? options.track : &default_track()),
+      recorder_(std::make_unique<Recorder>(mesh, mesh.observer())) {
+  mesh_.set_observer(recorder_.get());
+}
+
+Ops::~Ops() { mesh_.set_observer(recorder_->forward()); }
+
+std::optional<Edge> Ops::flip(Edge e, std::string_view why) {
+  return run<Edge>("flip_edge", e, why, track_->flip_edge);
+}
+std::optional<Vertex> Ops::split(Edge e, std::string_view why) {
+  return run<Vertex>("split_edge", e, why, track_->split_edge);
+}
+std::optional<Vertex> Ops::collapse(Edge e, std::string_view why) {
+  return run<Vertex>("collapse_edge", e, why, track_->collapse_edge);
+}
+std::optional<Face> Ops::triangulate(Face f, std::string_view why) {
+  return run<Face>("triangulate_face", f, why, track_->triangulate_face);
+}
+
+template <class Result, class Element, class Function>
+std::optional<Result> Ops::run(const char* name, Element element, std::string_view why,
+                               Function function) {
+  const std::string target = to_string(element);
+  before_operation(name, target);
+  const std::string verb(name, std::string_view(name).find('_'));  // "flip_edge" -> "flip"
+  std::string label = verb + " " + target;
+  if (!why.empty()) label += " (" + std::string(why) + ")";
+  std::optional<Result> result;
+  try {
+    result = function(mesh_, element);
+  } catch (const std::exception& error) {
+    recorder_->stop();
+    fail(label, "op #" + std::to_string(operations_) + " " + name + "(" + target +
+                    ") threw: " + error.what());
+    throw;
+  }
+  recorder_->stop();
+  if (!result) {
+    ++refusals_;
+    const auto changed = recorder_->changed();
+    if (options_.checked && !changed.empty()) {
+      const std::string message = "op #" + std::to_string(operations_) + " " + name + "(" +
+                                  target + ") refused but changed " +
+                                  element_name(changed[0].kind, changed[0].index);
+      fail(label + " refused", message);
+      throw OpsStopped(OpsStopped::Reason::InvariantBroken, message, changed);
+    }
+    return result;
+  }
+  after_operation(std::string(name) + "(" + target + ")", label,
+                  {{Element::kind, element.index()}, {Result::kind, result->index()}});
+  return result;
+}
+
+void Ops::before_operation(const char* name, const std::string& target) {
+  if (options_.cancel && options_.cancel->load())
+    throw OpsStopped(OpsStopped::Reason::Cancelled,
+                     "cancelled before op #" + std::to_string(operations_ + 1) + " " + name +
+                         "(" + target + ")");
+  if (operations_ >= options_.budget)
+    throw OpsStopped(OpsStopped::Reason::BudgetExhausted,
+                     "operation budget of " + std::to_string(options_.budget) +
+                         " exhausted before " + name + "(" + target + ")");
+  ++operations_;
+  recorder_->start();
+}
+
+void Ops::after_operation(const std::string& call, const std::string& label,
+                          std::vector<ElementRef> focus) {
+  StepStatus status = StepStatus::Unchecked;
+  if (options_.checked) {
+    const ValidationReport report = validate_local(mesh_, recorder_->region());
+    if (!report.ok()) {
+      const Violation& first = report.violations.front();
+      const std::string message = "op #" + std::to_string(operations_) + " " + call +
+                                  " broke " + invariant_name(first.invariant) + " at " +
+                                  element_name(first.kind, first.index) + ": " +
+                                  first.explanation;
+      std::vector<ElementRef> culprits;
+      for (const Violation& v : report.violations) culprits.push_back({v.kind, v.index});
+      fail(label, message);
+      throw OpsStopped(OpsStopped::Reason::InvariantBroken, message, culprits);
+    }
+    status = StepStatus::Valid;
+  }
+  if (options_.journal)
+    options_.journal->commit(label, StepKind::Operation, std::move(focus), status);
+}
+
+void Ops::fail(const std::string& label, const std::string& message) {
+  if (options_.journal && options_.journal->has_pending_changes())
+    options_.journal->commit(label, StepKind::Operation, {}, StepStatus::Invalid, message);
+}
+
+void Ops::step(std::string label, std::vector<ElementRef> focus) {
+  if (options_.journal) options_.journal->commit(std::move(label), StepKind::Explicit, std::move(focus));
+}
+
+void Ops::phase(std::string label) {
+  if (!options_.journal) return;
+  if (options_.journal->has_pending_changes()) options_.journal->commit("changes", StepKind::Explicit);
+  options_.journal->commit(std::move(label), StepKind::Phase);
+}
+
+void Ops::iteration(int i) {
+  if (!options_.journal) return;
+  if (options_.journal->has_pending_changes()) options_.journal->commit("changes", StepKind::Explicit);
+  options_.journal->commit("iteration " + std::to_string(i), StepKind::Iteration);
+}
+
+}  // namespace dgp

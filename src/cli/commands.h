@@ -1,0 +1,14 @@
+#pragma once
+// The `dgp` subcommands. Each add_* function registers one subcommand (options, --help
+// text) on the top-level app and returns what to run when it is chosen.
+
+#include "cli/cli_common.h"
+
+namespace dgp::cli {
+
+Command add_info_command(CLI::App& app);       // dgp info FILE [--json]
+Command add_validate_command(CLI::App& app);   // dgp validate FILE [--allow-isolated] ...
+Command add_convert_command(CLI::App& app);    // dgp convert IN OUT [--ascii]
+Command add_primitive_command(CLI::App& app);  // dgp primitive NAME ... -o OUT | --list
+
+}  // namespace dgp::cli

@@ -1,0 +1,126 @@
+#pragma once
+// Private to the io module: the per-format readers and writers behind io.h, and the small
+// text-scanning helpers they share. Not installed, not part of the API.
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "mesh/soup.h"
+
+namespace dgp::detail {
+
+// What a reader returns: the soup, plus the line of each face where the format has lines
+// (empty for binary PLY), so read_mesh can point a builder problem at its line.
+struct SoupRead {
+  PolygonSoup soup;
+  std::vector<std::size_t> face_lines;
+};
+
+// Each reader parses a whole file already in memory; `file` is only used in messages.
+// \throw IOError(file, where, what) on the first problem [O(size)].
+SoupRead read_obj(std::string_view text, const std::string& file);
+SoupRead read_off(std::string_view text, const std::string& file);
+SoupRead read_ply(std::string_view data, const std::string& file);
+
+// Each writer returns the file's bytes; the soup has been checked by write_soup [O(size)].
+std::string write_obj(const PolygonSoup& soup);
+std::string write_off(const PolygonSoup& soup);
+std::string write_ply(const PolygonSoup& soup, bool is_binary);
+
+// ---- PLY header (ply_header.cpp), used by the PLY body reader in ply.cpp ----
+
+enum class PlyScalar : std::uint8_t { Int8, UInt8, Int16, UInt16, Int32, UInt32, Float32, Float64 };
+enum class PlyEncoding : std::uint8_t { Ascii, BinaryLittleEndian, BinaryBigEndian };
+enum class PlyRead : std::uint8_t { Ok, End, Bad };  // a body read: value, end of data, garbage
+
+struct PlyProperty {
+  std::string name;
+  PlyScalar type = PlyScalar::Float32;        // the value type (the item type of a list)
+  bool is_list = false;
+  PlyScalar count_type = PlyScalar::UInt8;    // lists only
+};
+
+struct PlyElement {
+  std::string name;
+  std::uint64_t count = 0;
+  std::vector<PlyProperty> properties;
+};
+
+inline constexpr std::size_t kNoPly = static_cast<std::size_t>(-1);
+
+struct PlyHeader {
+  PlyEncoding encoding = PlyEncoding::Ascii;
+  std::vector<PlyElement> elements;
+  std::size_t vertex_element = kNoPly;  // index into elements
+  std::size_t face_element = kNoPly;    // kNoPly when the file has no faces
+  std::size_t xyz[3] = {kNoPly, kNoPly, kNoPly};  // property indices in the vertex element
+  std::size_t index_list = kNoPly;      // "vertex_indices" / "vertex_index" in the face element
+  std::size_t body_begin = 0;           // byte offset of the first element
+  std::size_t body_line = 0;            // its line number (ASCII)
+};
+
+// Parses and checks the header: known types, x/y/z and an index list present, and counts
+// the remaining bytes can hold. \throw IOError(file, "header", "line N: ...") [O(header)].
+PlyHeader parse_ply_header(std::string_view data, const std::string& file);
+
+std::size_t scalar_size(PlyScalar type);        // bytes in binary encoding
+const char* scalar_name(PlyScalar type);        // "uchar", "float", ...
+bool is_integral(PlyScalar type);
+bool fits(PlyScalar type, std::int64_t value);  // within the integral type's range
+double decode_scalar(PlyScalar type, const unsigned char* bytes);  // native byte order
+
+// ---- shared text helpers (io.cpp) ----
+
+// Splits text into lines ending in "\n", "\r\n" or a lone "\r" (as tinyobjloader does, so
+// line numbers agree with its messages). A final line without a newline still counts.
+class LineCursor {
+ public:
+  explicit LineCursor(std::string_view text) : text_(text) {}
+  bool next(std::string_view& line);                      // false at the end
+  std::size_t line_number() const { return line_; }       // of the last line returned
+  std::size_t remaining() const { return text_.size() - pos_; }  // bytes not yet returned
+
+ private:
+  std::string_view text_;
+  std::size_t pos_ = 0;
+  std::size_t line_ = 0;
+};
+
+// Pops the next token separated by spaces or tabs from `rest`; false when none is left.
+bool next_token(std::string_view& rest, std::string_view& token);
+
+// All tokens of one line, separated by spaces or tabs.
+std::vector<std::string_view> split_tokens(std::string_view line);
+
+// A control byte (below 0x20 except tab, or 0x7f) in `line`, as "0x01", or "" if none.
+// Text formats never contain one, so one means binary garbage.
+std::string find_control_byte(std::string_view line);
+
+enum class NumberParse { Ok, NotANumber, NotFinite };
+
+// Parses the whole token as a double, correctly rounded (std::from_chars); accepts a
+// leading '+'. NaN, infinity and overflow give NotFinite (out is then NaN or +-inf);
+// underflow gives +-0.
+NumberParse parse_double(std::string_view token, double& out);
+
+// Parses the whole token as a decimal integer (optional sign); false on garbage/overflow.
+bool parse_int(std::string_view token, std::int64_t& out);
+bool parse_uint(std::string_view token, std::uint64_t& out);
+
+// Appends the shortest decimal text that reads back as exactly `value` (std::to_chars).
+void append_double(std::string& out, double value);
+void append_uint(std::string& out, std::uint64_t value);
+
+// "1 corner", "3 corners": a count with its noun, for messages.
+std::string count_of(std::uint64_t n, const char* noun);
+
+// "'tok'" shortened to a printable, bounded form for messages.
+std::string quote(std::string_view token);
+
+// Skips a UTF-8 byte order mark, which some editors put at the start of text files.
+std::string_view skip_bom(std::string_view text);
+
+}  // namespace dgp::detail

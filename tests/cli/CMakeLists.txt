@@ -1,0 +1,147 @@
+# Tests of the `dgp` command: exit codes, one-line errors and listings, conversions.
+# Each runs the built binary through a small CMake script; all carry the label "cli".
+set(check ${CMAKE_CURRENT_SOURCE_DIR}/check_dgp.cmake)
+set(bad tests/data/bad)  # relative: the tests run in the source tree, as a user would
+set(work ${CMAKE_CURRENT_BINARY_DIR}/work)
+file(MAKE_DIRECTORY ${work}/a_directory.obj)
+
+# dgp_cli_test(name CODE n ARGS a b ... [STDOUT re] [STDERR re] [STDERR_LINES n]
+#              [NOT_STDOUT re] [STDOUT_FILE path] [LISTING])
+function(dgp_cli_test name)
+  cmake_parse_arguments(T "LISTING" "CODE;STDOUT;STDERR;STDERR_LINES;NOT_STDOUT;STDOUT_FILE" "ARGS" ${ARGN})
+  string(REPLACE ";" "|" args "${T_ARGS}")
+  set(defines -DDGP=$<TARGET_FILE:dgp> -DARGS=${args} -DCODE=${T_CODE} -DLISTING=${T_LISTING})
+  foreach(key STDOUT STDERR STDERR_LINES NOT_STDOUT STDOUT_FILE)
+    if(DEFINED T_${key})
+      list(APPEND defines -D${key}=${T_${key}})
+    endif()
+  endforeach()
+  add_test(NAME "cli: ${name}" COMMAND ${CMAKE_COMMAND} ${defines} -P ${check}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties("cli: ${name}" PROPERTIES LABELS cli)
+endfunction()
+
+function(dgp_cli_script name script)
+  add_test(NAME "cli: ${name}"
+           COMMAND ${CMAKE_COMMAND} -DDGP=$<TARGET_FILE:dgp> ${ARGN}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/${script}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties("cli: ${name}" PROPERTIES LABELS cli)
+endfunction()
+
+# --- every committed scene is a valid mesh ---------------------------------------------
+file(GLOB scenes CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}
+     ${PROJECT_SOURCE_DIR}/scenes/*.off ${PROJECT_SOURCE_DIR}/scenes/*.obj
+     ${PROJECT_SOURCE_DIR}/scenes/*.ply)
+foreach(scene IN LISTS scenes)
+  dgp_cli_test("validate ${scene}" CODE 0 ARGS validate ${scene} --geometry
+               STDOUT "^([^\n]*warning[^\n]*\n)*${scene}: valid \\([0-9]+ vertices, [0-9]+ edges, [0-9]+ faces\\)")
+  dgp_cli_test("info ${scene}" CODE 0 ARGS info ${scene} STDOUT "^${scene}\n")
+endforeach()
+
+# --- every primitive is valid; conversions keep counts and never lose OUT ---------------
+dgp_cli_script("primitives validate" primitives_valid.cmake -DWORK=${work}/primitives)
+dgp_cli_script("convert round trip" convert_roundtrip.cmake -DSRC=scenes/nefertiti.off
+               -DWORK=${work}/roundtrip)
+dgp_cli_script("convert round trip polygons" convert_roundtrip.cmake
+               -DSRC=scenes/double-torus-example.off -DWORK=${work}/roundtrip-polygons)
+dgp_cli_script("convert keeps OUT on failure" convert_keeps_out.cmake
+               -DBAD=${PROJECT_SOURCE_DIR}/${bad} -DWORK=${work}/keep)
+
+# --- exit 1: invalid meshes, one line per problem --------------------------------------
+dgp_cli_test("validate non-manifold" CODE 1 ARGS validate ${bad}/nonmanifold.obj LISTING
+             STDOUT "non-manifold edge" STDERR_LINES 0)
+dgp_cli_test("validate inconsistent orientation" CODE 1 ARGS validate ${bad}/inconsistent.obj
+             LISTING STDOUT "inconsistent orientation" NOT_STDOUT "non-manifold")
+dgp_cli_test("validate repeated vertex" CODE 1 ARGS validate ${bad}/repeated_vertex.obj LISTING
+             STDOUT "repeated vertex")
+dgp_cli_test("validate complex vertex" CODE 1 ARGS validate ${bad}/complex_vertex.obj LISTING
+             STDOUT "complex vertex")
+dgp_cli_test("validate lists every problem" CODE 1 ARGS validate ${bad}/two_problems.obj LISTING
+             STDOUT "non-manifold edge.*inconsistent orientation|inconsistent orientation.*non-manifold edge")
+dgp_cli_test("validate --max caps the listing" CODE 1
+             ARGS validate ${bad}/two_problems.obj --max 1 STDOUT "and [0-9]+ more")
+dgp_cli_test("validate isolated vertex" CODE 1 ARGS validate ${bad}/isolated.obj LISTING
+             STDOUT "isolated")
+dgp_cli_test("validate --allow-isolated" CODE 0 ARGS validate ${bad}/isolated.obj --allow-isolated
+             STDOUT "valid \\(4 vertices, 3 edges, 1 faces\\)")
+dgp_cli_test("info non-manifold" CODE 1 ARGS info ${bad}/nonmanifold.obj STDERR_LINES 1
+             STDERR "^dgp: error: ${bad}/nonmanifold.obj: non-manifold edge: ")
+
+# --- exit 2: unreadable input, one stderr line naming the file (and line) --------------
+set(unreadable
+    "missing file|${bad}/does-not-exist.obj|"
+    "directory|${work}/a_directory.obj|directory"
+    "empty OBJ|${bad}/empty.obj|"
+    "empty OFF|${bad}/empty.off|"
+    "empty PLY|${bad}/empty.ply|"
+    "truncated PLY|${bad}/truncated.ply|"
+    "truncated OFF|${bad}/truncated.off|"
+    "garbage OFF|${bad}/garbage.off|"
+    "garbage PLY|${bad}/garbage.ply|"
+    "garbage OBJ|${bad}/garbage.obj|"
+    "absurd vertex count OFF|${bad}/absurd_count.off|"
+    "absurd vertex count PLY|${bad}/absurd_count.ply|"
+    "bad token OFF|${bad}/bad_token.off|line 6"
+    "NaN OBJ|${bad}/nan.obj|line 3"
+    "NaN OFF|${bad}/nan.off|line 4"
+    "index out of range OBJ|${bad}/out_of_range.obj|line 6"
+    "index out of range OFF|${bad}/out_of_range.off|line 7"
+    "face of two corners|${bad}/too_few.obj|line 5"
+    "unknown extension|${bad}/unknown_ext.stl|")
+foreach(case IN LISTS unreadable)
+  string(REPLACE "|" ";" case "${case}")
+  list(GET case 0 what)
+  list(GET case 1 file)
+  list(GET case 2 where)
+  string(REGEX REPLACE "([.+])" "\\\\\\1" file_re "${file}")
+  foreach(command validate info)
+    dgp_cli_test("${command} ${what}" CODE 2 ARGS ${command} ${file} STDERR_LINES 1
+                 STDERR "^dgp: error: ${file_re}[:][^\n]*${where}")
+  endforeach()
+endforeach()
+
+# --- exit 2: bad usage ----------------------------------------------------------------
+dgp_cli_test("usage: no arguments" CODE 2 ARGS "" STDERR_LINES 1 STDERR "^dgp: error: ")
+dgp_cli_test("usage: unknown subcommand" CODE 2 ARGS frobnicate STDERR_LINES 1)
+dgp_cli_test("usage: unknown option" CODE 2 ARGS validate scenes/cow.off --frobnicate
+             STDERR_LINES 1 STDERR "frobnicate.*dgp validate --help")
+dgp_cli_test("usage: validate without FILE" CODE 2 ARGS validate STDERR_LINES 1)
+dgp_cli_test("usage: validate --max not a number" CODE 2 ARGS validate scenes/cow.off --max x
+             STDERR_LINES 1)
+if(EXISTS /dev/full)
+  dgp_cli_test("stdout unwritable" CODE 2 ARGS info scenes/nefertiti.off STDOUT_FILE /dev/full
+               STDERR_LINES 1 STDERR "cannot write to standard output")
+endif()
+dgp_cli_test("usage: convert without OUT" CODE 2 ARGS convert scenes/cow.off STDERR_LINES 1)
+dgp_cli_test("usage: convert to unknown extension" CODE 2
+             ARGS convert scenes/nefertiti.off ${work}/out.stl STDERR_LINES 1 STDERR "out[.]stl")
+dgp_cli_test("help" CODE 0 ARGS --help STDOUT "Usage: .*dgp.*Exit status")
+foreach(command info validate convert primitive)
+  dgp_cli_test("help ${command}" CODE 0 ARGS ${command} --help STDOUT "Usage: .*dgp ${command}")
+endforeach()
+
+# --- primitive ---------------------------------------------------------------------------
+dgp_cli_test("primitive --list" CODE 0 ARGS primitive --list STDOUT "\nicosphere +[^\n]+\n +levels=")
+dgp_cli_test("primitive unknown name" CODE 2 ARGS primitive no_such_shape -o ${work}/x.off
+             STDERR_LINES 1 STDERR "no_such_shape")
+dgp_cli_test("primitive unknown parameter" CODE 2
+             ARGS primitive icosphere --param no_such_param=1 -o ${work}/x.off
+             STDERR_LINES 1 STDERR "no_such_param")
+dgp_cli_test("primitive malformed parameter" CODE 2
+             ARGS primitive icosphere --param levels -o ${work}/x.off STDERR_LINES 1
+             STDERR "--param 'levels'")
+dgp_cli_test("primitive parameter value" CODE 0
+             ARGS primitive icosphere --param levels=1 -o ${work}/ico1.off
+             STDOUT "80 faces")
+dgp_cli_test("primitive without -o" CODE 2 ARGS primitive icosphere STDERR_LINES 1)
+dgp_cli_test("primitive --seed needs --jitter" CODE 2
+             ARGS primitive icosphere --seed 3 -o ${work}/x.off STDERR_LINES 1)
+dgp_cli_test("primitive --jitter out of range" CODE 2
+             ARGS primitive icosphere --jitter 0.7 -o ${work}/x.off STDERR_LINES 1)
+
+# --- info --json --------------------------------------------------------------------------
+dgp_cli_test("info --json" CODE 0 ARGS info --json scenes/nefertiti.off
+             STDOUT "^{.*\"vertices\": 299,.*\"boundary_loops\": 1,.*\"genus\": 0,")
+dgp_cli_script("info --json parses" info_json.cmake -DFILE=scenes/cow.off -DKEY=faces
+               -DVALUE=5804)
