@@ -12,6 +12,7 @@ option(DGP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer"
 option(DGP_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(DGP_BUILD_BENCH "Build the Google Benchmark programs (bench/)" OFF)
 option(DGP_BUILD_VIEWER "Build the GLFW + Dear ImGui viewer (src/viewer)" OFF)
+option(DGP_BUILD_CROSSCHECK "Build the reference-vs-OpenMesh cross-check (src/crosscheck)" ON)
 
 # Every dependency is a Debian package; nothing is vendored or downloaded.
 find_package(glm REQUIRED)
@@ -35,11 +36,15 @@ if(DGP_SANITIZE)
   target_link_options(dgp_options INTERFACE -fsanitize=address,undefined)
 endif()
 
+# OpenMesh is a cross-check and test dependency only, never one of the student API.
+if(DGP_BUILD_TESTS OR DGP_BUILD_CROSSCHECK)
+  find_package(OpenMesh REQUIRED)
+endif()
+
 add_subdirectory(src)
 
 if(DGP_BUILD_TESTS)
   find_package(Catch2 2.13 REQUIRED)
-  find_package(OpenMesh REQUIRED)
   enable_testing()
   add_subdirectory(tests)
 endif()

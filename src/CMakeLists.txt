@@ -19,10 +19,15 @@ add_library(dgp_mesh
   mesh/primitives_catalog.cpp
   mesh/geometry.cpp
   mesh/quality.cpp
+  mesh/compare.cpp
 )
 target_include_directories(dgp_mesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dgp_mesh PUBLIC glm::glm dgp_options PRIVATE tinyobjloader::tinyobjloader_double)
 
 add_subdirectory(journal)
 add_subdirectory(assignment)
+# The cross-check needs the reference side, absent from the student release.
+if(DGP_BUILD_CROSSCHECK AND TARGET dgp_reference)
+  add_subdirectory(crosscheck)
+endif()
 add_subdirectory(cli)

@@ -2,8 +2,12 @@ include(Catch)
 
 # One executable per area; catch_discover_tests gives every test case its own process,
 # so a crash fails one test, not the run.
+# Catch2's main is compiled once and shared: it is the slowest file to compile.
+add_library(dgp_catch_main OBJECT test_main.cpp)
+target_link_libraries(dgp_catch_main PUBLIC Catch2::Catch2 dgp_options)
+
 function(dgp_add_test name)
-  add_executable(${name} test_main.cpp ${ARGN})
+  add_executable(${name} $<TARGET_OBJECTS:dgp_catch_main> ${ARGN})
   target_link_libraries(${name} PRIVATE dgp_mesh Catch2::Catch2)
   target_compile_definitions(${name} PRIVATE DGP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   catch_discover_tests(${name} TEST_PREFIX "${name}: ")
@@ -16,6 +20,7 @@ dgp_add_test(io_test io_test.cpp io_bad_input_test.cpp)
 dgp_add_test(primitives_test primitives_test.cpp)
 dgp_add_test(geometry_test geometry_test.cpp)
 dgp_add_test(quality_test quality_test.cpp)
+dgp_add_test(compare_test compare_test.cpp)
 dgp_add_test(journal_test journal_test.cpp)
 target_link_libraries(journal_test PRIVATE dgp_journal)
 
@@ -30,7 +35,7 @@ function(dgp_add_track_test name track)
 endfunction()
 
 function(dgp_add_stub_check name)
-  add_executable(${name}_on_stubs test_main.cpp ${ARGN})
+  add_executable(${name}_on_stubs $<TARGET_OBJECTS:dgp_catch_main> ${ARGN})
   target_link_libraries(${name}_on_stubs PRIVATE dgp_mesh Catch2::Catch2 dgp_student)
   target_compile_definitions(${name}_on_stubs PRIVATE DGP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              DGP_TEST_TRACK="student")
@@ -48,3 +53,11 @@ else()
   dgp_add_track_test(local_ops_test student ${local_ops_sources})
 endif()
 add_subdirectory(cli)
+
+# The reference-vs-OpenMesh cross-check (label "crosscheck": ctest -L crosscheck).
+if(TARGET dgp_crosscheck)
+  add_executable(crosscheck_test test_main.cpp crosscheck_test.cpp)
+  target_link_libraries(crosscheck_test PRIVATE dgp_crosscheck dgp_reference Catch2::Catch2)
+  target_compile_definitions(crosscheck_test PRIVATE DGP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  catch_discover_tests(crosscheck_test TEST_PREFIX "crosscheck_test: " PROPERTIES LABELS crosscheck)
+endif()

@@ -10,5 +10,9 @@ Command add_info_command(CLI::App& app);       // dgp info FILE [--json]
 Command add_validate_command(CLI::App& app);   // dgp validate FILE [--allow-isolated] ...
 Command add_convert_command(CLI::App& app);    // dgp convert IN OUT [--ascii]
 Command add_primitive_command(CLI::App& app);  // dgp primitive NAME ... -o OUT | --list
+Command add_apply_command(CLI::App& app);      // dgp apply OP FILE --edge N ... -o OUT
+#ifdef DGP_HAVE_CROSSCHECK
+Command add_crosscheck_command(CLI::App& app);  // dgp crosscheck local-ops FILE... [--ops N]
+#endif
 
 }  // namespace dgp::cli

@@ -45,9 +45,13 @@ int parse_and_run(int argc, char** argv) {
       "Exit status: 0 success, 1 invalid mesh or failed check, 2 bad input or usage.\n"
       "Run 'dgp SUBCOMMAND --help' for the options of one subcommand.");
   app.require_subcommand(1);
-  const std::vector<Command> commands = {
+  std::vector<Command> commands = {
       dgp::cli::add_info_command(app), dgp::cli::add_validate_command(app),
-      dgp::cli::add_convert_command(app), dgp::cli::add_primitive_command(app)};
+      dgp::cli::add_convert_command(app), dgp::cli::add_primitive_command(app),
+      dgp::cli::add_apply_command(app)};
+#ifdef DGP_HAVE_CROSSCHECK
+  commands.push_back(dgp::cli::add_crosscheck_command(app));
+#endif
   if (const std::string error = unknown_subcommand(argc, argv, commands); !error.empty()) {
     dgp::cli::print_error(error);
     return dgp::cli::kBadInput;

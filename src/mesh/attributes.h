@@ -56,10 +56,15 @@ class AttributeRegistry {
   AttributeRegistry& operator=(AttributeRegistry&&) noexcept = default;
 
   void add(const std::shared_ptr<AttributeArrayBase>& array) { arrays_.push_back(array); }
-  void resize_all(std::size_t n);
+  // Inline empty check: allocation calls this for every new element, and most meshes
+  // carry no attributes.
+  void resize_all(std::size_t n) {
+    if (!arrays_.empty()) resize_live(n);
+  }
   void compact_all(const std::vector<Index>& old_to_new, std::size_t n);
 
  private:
+  void resize_live(std::size_t n);
   std::vector<std::weak_ptr<AttributeArrayBase>> arrays_;
 };
 

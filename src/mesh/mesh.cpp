@@ -68,7 +68,7 @@ void check_argument(const Mesh* mesh, const Handle& arg, ElementKind kind, const
   mesh->check(arg, kind, call);
 }
 
-void AttributeRegistry::resize_all(std::size_t n) {
+void AttributeRegistry::resize_live(std::size_t n) {
   std::erase_if(arrays_, [](const auto& weak) { return weak.expired(); });
   for (const auto& weak : arrays_)
     if (auto array = weak.lock()) array->resize(n);

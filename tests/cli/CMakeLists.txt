@@ -145,3 +145,40 @@ dgp_cli_test("info --json" CODE 0 ARGS info --json scenes/nefertiti.off
              STDOUT "^{.*\"vertices\": 299,.*\"boundary_loops\": 1,.*\"genus\": 0,")
 dgp_cli_script("info --json parses" info_json.cmake -DFILE=scenes/cow.off -DKEY=faces
                -DVALUE=5804)
+
+# --- apply: one local operation (needs the reference side; stubs must refuse cleanly) ----
+if(TARGET dgp_reference)
+  set(nef scenes/nefertiti.off)
+  dgp_cli_script("apply counts" apply_counts.cmake -DWORK=${work}/apply)
+  dgp_cli_test("apply flip" CODE 0 ARGS apply flip ${nef} --edge 5 --track reference
+               -o ${work}/flip.off STDOUT "^flip e5: returned e5 \\(299 vertices, 860 edges, 562 faces\\)")
+  dgp_cli_test("apply split --between" CODE 0
+               ARGS apply split ${nef} --between 4 8 --track reference -o ${work}/split.obj
+               STDOUT "^split e0: returned v299 \\(300 vertices, 862 edges, 563 faces\\)")
+  dgp_cli_test("apply collapse" CODE 0 ARGS apply collapse ${nef} --edge 5 --track reference
+               -o ${work}/collapse.ply STDOUT "^collapse e5: returned v[0-9]+ \\(298 vertices")
+  dgp_cli_test("apply refuses a boundary flip" CODE 1
+               ARGS apply flip ${nef} --edge 0 --track reference -o ${work}/refused.off
+               STDOUT "^flip e0: refused \\(the operation returned nullopt; the mesh is unchanged\\): e0 is a boundary edge\n$"
+               STDERR_LINES 0)
+  dgp_cli_test("apply edge out of range" CODE 2
+               ARGS apply flip ${nef} --edge 860 --track reference -o ${work}/x.off STDERR_LINES 1
+               STDERR "^dgp: error: scenes/nefertiti.off: --edge 860 is out of range \\(the mesh has 860 edges\\)")
+  dgp_cli_test("apply face out of range" CODE 2
+               ARGS apply triangulate ${nef} --face -1 --track reference -o ${work}/x.off
+               STDERR_LINES 1 STDERR "--face -1 is out of range")
+  dgp_cli_test("apply --between without an edge" CODE 2
+               ARGS apply flip ${nef} --between 4 298 --track reference -o ${work}/x.off
+               STDERR_LINES 1 STDERR "no edge joins v4 and v298")
+  dgp_cli_test("apply face op given an edge" CODE 2
+               ARGS apply triangulate ${nef} --edge 3 -o ${work}/x.off STDERR_LINES 1
+               STDERR "triangulate needs --face N")
+  dgp_cli_test("apply unknown operation" CODE 2 ARGS apply frobnicate ${nef} --edge 3
+               -o ${work}/x.off STDERR_LINES 1)
+  dgp_cli_test("apply unknown track" CODE 2 ARGS apply flip ${nef} --edge 3 --track mine
+               -o ${work}/x.off STDERR_LINES 1)
+  dgp_cli_test("apply on the student stubs" CODE 1
+               ARGS apply flip ${nef} --edge 5 --track student -o ${work}/stub.off STDERR_LINES 1
+               STDERR "^dgp: error: flip_edge is not implemented yet \\(handout A1 §2\\)\n$")
+  dgp_cli_test("help apply" CODE 0 ARGS apply --help STDOUT "Usage: .*dgp apply")
+endif()

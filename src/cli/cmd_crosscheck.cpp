@@ -1,0 +1,101 @@
+// dgp crosscheck local-ops FILE... : the reference-vs-OpenMesh checks on mesh files. For
+// each file: the rebuild check (counts, Euler characteristic, boundary loops, faces), then
+// a seeded random flip/split/collapse sequence compared with OpenMesh's TriMesh. A mesh
+// with polygons is checked on a copy triangulated by the reference's triangulate_face.
+// Exit 1 if any check disagrees, else 2 if any file could not be checked, else 0.
+
+#include <cstddef>
+#include <cstdint>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/commands.h"
+#include "crosscheck/crosscheck.h"
+
+namespace dgp::cli {
+namespace {
+
+struct CrosscheckArgs {
+  std::vector<std::string> files;
+  LocalOpsOptions options;
+};
+
+bool is_triangle_mesh(const Mesh& mesh) {
+  for (Face f : mesh.faces())
+    if (!f.is_triangle()) return false;
+  return true;
+}
+
+void print_local_ops(const std::string& file, const CrosscheckReport& r, std::uint64_t seed) {
+  std::cout << file << ": local ops " << (r.passed ? "agree" : "DISAGREE") << ": "
+            << r.operations << " operations compared (" << r.flips << " flips, " << r.splits
+            << " splits, " << r.collapses << " collapses applied; " << r.refusals_agreed
+            << " refusals agreed; " << r.excluded
+            << " excluded by collapse rule 5 [ours]), seed " << seed << '\n';
+  if (!r.passed) std::cout << file << ": first disagreement: " << r.first_disagreement << '\n';
+}
+
+int check_file(const std::string& file, const LocalOpsOptions& options) {
+  const Mesh mesh = load_mesh(file);
+  const CrosscheckReport rebuild = crosscheck_rebuild(mesh);
+  std::cout << file << ": rebuild " << (rebuild.passed ? "agrees" : "DISAGREES") << " ("
+            << count_summary(mesh) << ")\n";
+  if (!rebuild.passed) {
+    std::cout << file << ": first disagreement: " << rebuild.first_disagreement << '\n';
+    return kInvalid;
+  }
+  std::optional<Mesh> triangles;
+  if (!is_triangle_mesh(mesh)) {
+    triangles = triangulated_copy(mesh);
+    if (!triangles) {
+      print_error(file + ": has polygons the reference's triangulate_face refuses; local ops not checked");
+      return kBadInput;
+    }
+    std::cout << file << ": not a triangle mesh; local ops run on a triangulated copy ("
+              << triangles->n_faces() << " triangles)\n";
+  }
+  const CrosscheckReport ops = crosscheck_local_ops(triangles ? *triangles : mesh, options);
+  print_local_ops(file, ops, options.seed);
+  return ops.passed ? kSuccess : kInvalid;
+}
+
+int run_local_ops(const CrosscheckArgs& args) {
+  int worst = kSuccess;
+  for (const std::string& file : args.files) {
+    const int code = run_guarded(file, [&] { return check_file(file, args.options); });
+    if (code == kInvalid || worst == kSuccess) worst = code == kSuccess ? worst : code;
+  }
+  return worst;
+}
+
+}  // namespace
+
+Command add_crosscheck_command(CLI::App& app) {
+  auto args = std::make_shared<CrosscheckArgs>();
+  CLI::App* sub = app.add_subcommand("crosscheck", "Check the reference against OpenMesh.");
+  sub->require_subcommand(1);
+  CLI::App* local = sub->add_subcommand(
+      "local-ops", "Rebuild each mesh in OpenMesh, then run random flip/split/collapse "
+                   "sequences in the reference and in OpenMesh and compare them.");
+  local->add_option("FILE", args->files, "mesh files (.obj, .off or .ply)")->required();
+  local->add_option("--ops", args->options.operations, "operations per file (default 1000)")
+      ->check(CLI::Range(std::size_t{0}, std::size_t{1} << 30));
+  local->add_option("--seed", args->options.seed, "seed of the random sequence (default 1)");
+  local->add_option("--compare-every", args->options.compare_every,
+                    "compare whole meshes every N operations (default 25)")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 30));
+  local->footer(
+      "Refusals must agree with OpenMesh's is_flip_ok / is_collapse_ok, except collapse rule\n"
+      "5 [ours] (an edge of a tetrahedron), which is counted as excluded. A mesh with polygons\n"
+      "is checked on a copy triangulated by the reference's triangulate_face.\n"
+      "Exit status: 0 every check agrees, 1 a disagreement (printed) or a non-manifold file,\n"
+      "2 an unreadable file, a polygon the reference cannot triangulate, or bad usage.");
+  return {sub, [args] { return run_local_ops(*args); }};
+}
+
+}  // namespace dgp::cli
