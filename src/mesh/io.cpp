@@ -249,6 +249,19 @@ NumberParse parse_double(std::string_view token, double& out) {
   return std::isfinite(out) ? NumberParse::Ok : NumberParse::NotFinite;
 }
 
+std::string parse_position(const std::vector<std::string_view>& tokens,
+                           const std::string& element, glm::dvec3& out) {
+  for (std::size_t i = 0; i < tokens.size(); ++i) {
+    double value = 0;
+    const NumberParse r = parse_double(tokens[i], value);
+    if (r == NumberParse::NotANumber) return element + ": " + quote(tokens[i]) + " is not a number";
+    if (i < 3 && r == NumberParse::NotFinite)
+      return element + ": coordinate is not finite (" + quote(tokens[i]) + ")";
+    if (i < 3) out[int(i)] = value;
+  }
+  return "";
+}
+
 bool parse_int(std::string_view token, std::int64_t& out) {
   if (!token.empty() && token.front() == '+') token.remove_prefix(1);
   if (token.empty() || token.front() == '+') return false;

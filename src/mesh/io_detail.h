@@ -8,6 +8,8 @@
 #include <string_view>
 #include <vector>
 
+#include <glm/vec3.hpp>
+
 #include "mesh/soup.h"
 
 namespace dgp::detail {
@@ -105,6 +107,11 @@ enum class NumberParse { Ok, NotANumber, NotFinite };
 // leading '+'. NaN, infinity and overflow give NotFinite (out is then NaN or +-inf);
 // underflow gives +-0.
 NumberParse parse_double(std::string_view token, double& out);
+
+// Parses the first three tokens as a finite position into `out` and checks that the rest
+// are numbers. Returns "" or the message for `element` ("vertex 3: ... is not a number").
+std::string parse_position(const std::vector<std::string_view>& tokens,
+                           const std::string& element, glm::dvec3& out);
 
 // Parses the whole token as a decimal integer (optional sign); false on garbage/overflow.
 bool parse_int(std::string_view token, std::int64_t& out);

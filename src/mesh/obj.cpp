@@ -80,16 +80,8 @@ class ObjScanner {
     if (tokens.size() < 3 || tokens.size() > 7) {
       fail(name + ": expected 'v x y z' (found " + count_of(tokens.size(), "number") + ")");
     }
-    double xyz[3] = {0, 0, 0};
-    for (std::size_t i = 0; i < tokens.size(); ++i) {
-      double value = 0;
-      const NumberParse r = parse_double(tokens[i], value);
-      if (r == NumberParse::NotANumber) fail(name + ": " + quote(tokens[i]) + " is not a number");
-      if (i < 3 && r == NumberParse::NotFinite) {
-        fail(name + ": coordinate is not finite (" + quote(tokens[i]) + ")");
-      }
-      if (i < 3) xyz[i] = value;
-    }
+    glm::dvec3 xyz(0.0);
+    if (const std::string error = parse_position(tokens, name, xyz); !error.empty()) fail(error);
     if (scan_.positions.size() >= static_cast<std::size_t>(kMaxObjIndex)) fail("too many vertices");
     scan_.positions.emplace_back(xyz[0], xyz[1], xyz[2]);
   }

@@ -102,16 +102,8 @@ class OffReader {
                                      std::to_string(n_vertices_) + "; truncated?)");
     }
     if (tokens_.size() < 3) fail(name + ": expected 'x y z'");
-    double xyz[3] = {0, 0, 0};
-    for (std::size_t i = 0; i < tokens_.size(); ++i) {
-      double value = 0;
-      const NumberParse r = parse_double(tokens_[i], value);
-      if (r == NumberParse::NotANumber) fail(name + ": " + quote(tokens_[i]) + " is not a number");
-      if (i < 3 && r == NumberParse::NotFinite) {
-        fail(name + ": coordinate is not finite (" + quote(tokens_[i]) + ")");
-      }
-      if (i < 3) xyz[i] = value;
-    }
+    glm::dvec3 xyz(0.0);
+    if (const std::string error = parse_position(tokens_, name, xyz); !error.empty()) fail(error);
     out_.soup.positions.emplace_back(xyz[0], xyz[1], xyz[2]);
   }
 
