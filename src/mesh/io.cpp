@@ -290,6 +290,24 @@ void append_uint(std::string& out, std::uint64_t value) {
   out.append(buf, ec == std::errc() ? ptr : buf);
 }
 
+void append_position_line(std::string& out, const glm::dvec3& p) {
+  append_double(out, p.x);
+  out += ' ';
+  append_double(out, p.y);
+  out += ' ';
+  append_double(out, p.z);
+  out += '\n';
+}
+
+void append_counted_face_line(std::string& out, std::span<const Index> face) {
+  append_uint(out, face.size());
+  for (const Index v : face) {
+    out += ' ';
+    append_uint(out, v);
+  }
+  out += '\n';
+}
+
 std::string count_of(std::uint64_t n, const char* noun) {
   return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
 }

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -120,6 +121,10 @@ bool parse_uint(std::string_view token, std::uint64_t& out);
 // Appends the shortest decimal text that reads back as exactly `value` (std::to_chars).
 void append_double(std::string& out, double value);
 void append_uint(std::string& out, std::uint64_t value);
+// The text writers' lines: "x y z\n" (exact decimals), and "n v0 v1 ...\n" for a face
+// as OFF and ASCII PLY write it.
+void append_position_line(std::string& out, const glm::dvec3& p);
+void append_counted_face_line(std::string& out, std::span<const Index> face);
 
 // "1 corner", "3 corners": a count with its noun, for messages.
 std::string count_of(std::uint64_t n, const char* noun);

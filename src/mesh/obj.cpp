@@ -249,12 +249,7 @@ std::string write_obj(const PolygonSoup& soup) {
   out.reserve(soup.positions.size() * 40 + soup.corners.size() * 8 + out.size());
   for (const glm::dvec3& p : soup.positions) {
     out += "v ";
-    append_double(out, p.x);
-    out += ' ';
-    append_double(out, p.y);
-    out += ' ';
-    append_double(out, p.z);
-    out += '\n';
+    append_position_line(out, p);
   }
   for (std::size_t f = 0; f < soup.n_faces(); ++f) {
     out += 'f';

@@ -163,23 +163,8 @@ std::string write_off(const PolygonSoup& soup) {
   out += ' ';
   append_uint(out, soup.n_faces());
   out += " 0\n";
-  for (const glm::dvec3& p : soup.positions) {
-    append_double(out, p.x);
-    out += ' ';
-    append_double(out, p.y);
-    out += ' ';
-    append_double(out, p.z);
-    out += '\n';
-  }
-  for (std::size_t f = 0; f < soup.n_faces(); ++f) {
-    const auto face = soup.face(f);
-    append_uint(out, face.size());
-    for (const Index v : face) {
-      out += ' ';
-      append_uint(out, v);
-    }
-    out += '\n';
-  }
+  for (const glm::dvec3& p : soup.positions) append_position_line(out, p);
+  for (std::size_t f = 0; f < soup.n_faces(); ++f) append_counted_face_line(out, soup.face(f));
   return out;
 }
 

@@ -266,14 +266,11 @@ std::string write_ply(const PolygonSoup& soup, bool is_binary) {
   std::string out = ply_header(soup, is_binary, is_wide_count);
   out.reserve(out.size() + soup.positions.size() * 40 + soup.corners.size() * 8);
   for (const glm::dvec3& p : soup.positions) {
-    for (int axis = 0; axis < 3; ++axis) {
-      if (is_binary) {
-        append_binary(out, &p[axis], sizeof(double));
-      } else {
-        append_double(out, p[axis]);
-        out += axis < 2 ? ' ' : '\n';
-      }
+    if (!is_binary) {
+      append_position_line(out, p);
+      continue;
     }
+    for (int axis = 0; axis < 3; ++axis) append_binary(out, &p[axis], sizeof(double));
   }
   for (std::size_t f = 0; f < soup.n_faces(); ++f) {
     const auto face = soup.face(f);
@@ -284,12 +281,7 @@ std::string write_ply(const PolygonSoup& soup, bool is_binary) {
                     is_wide_count ? 4 : 1);
       for (const Index v : face) append_binary(out, &v, sizeof v);
     } else {
-      append_uint(out, degree);
-      for (const Index v : face) {
-        out += ' ';
-        append_uint(out, v);
-      }
-      out += '\n';
+      append_counted_face_line(out, face);
     }
   }
   return out;
