@@ -2,13 +2,17 @@
 // followed by a full validation; a refusal must leave the mesh bit for bit unchanged; a
 // failure prints its seed and step), and checks the track tables.
 #include <algorithm>
+#include <initializer_list>
 #include <random>
+#include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <catch2/catch.hpp>
 
 #include "local_ops_fixtures.h"
+#include "mesh/io.h"
 #include "mesh/primitives.h"
 
 using namespace dgp;
@@ -154,6 +158,42 @@ TEST_CASE("random sequences of every operation, extra credit included", "[A1][ra
     const std::vector<int> ok = run_sequence(mesh, {seed++, 1500, weights});
     for (int op = 0; op < kOps; ++op) CHECK(ok[op] > 0);
   }
+}
+
+TEST_CASE("random sequences on the other primitives", "[A1][random][extra]") {
+  const std::vector<int> weights{3, 3, 3, 1, 1, 1, 1};
+  std::uint64_t seed = 351;
+  for (const Mesh& mesh : {schwarz_lantern(6, 4), cylinder(8, 3), grid(4, 4), tetrahedron()}) {
+    const std::vector<int> ok = run_sequence(mesh, {seed++, 1500, weights});
+    CHECK(ok[int(Op::Flip)] > 0);
+    CHECK(ok[int(Op::Split)] > 0);
+    CHECK(ok[int(Op::Collapse)] > 0);
+  }
+}
+
+// Every committed scene: real meshes with irregular valences, sharp features, a boundary,
+// genus up to 9 and, in double-torus-example, polygons. Full validation after each step
+// costs O(mesh), so the larger scenes (4k-6k faces) run fewer steps.
+namespace {
+void run_scenes(std::initializer_list<std::pair<const char*, int>> scenes, std::uint64_t seed) {
+  const std::vector<int> weights{3, 3, 3, 1, 1, 1, 1};
+  for (const auto& [name, steps] : scenes) {
+    INFO("scene " << name);
+    const Mesh mesh = read_mesh(std::string(DGP_SOURCE_DIR) + "/scenes/" + name + ".off").mesh;
+    const std::vector<int> ok = run_sequence(mesh, {seed++, steps, weights});
+    CHECK(ok[int(Op::Flip)] > 0);
+    CHECK(ok[int(Op::Split)] > 0);
+    CHECK(ok[int(Op::Collapse)] > 0);
+  }
+}
+}  // namespace
+
+TEST_CASE("random sequences on the small scenes", "[A1][random][scenes]") {
+  run_scenes({{"nefertiti", 1500}, {"rotor", 1500}, {"double-torus-example", 1500}}, 401);
+}
+
+TEST_CASE("random sequences on the large scenes", "[A1][random][scenes]") {
+  run_scenes({{"blobby", 300}, {"cow", 300}, {"couplingdown", 300}}, 411);
 }
 
 // ---------------------------------------------------------------------------------------

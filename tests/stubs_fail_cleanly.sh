@@ -8,8 +8,16 @@ mapfile -t cases < <("$binary" --list-test-names-only | sed '/^$/d')
 [ ${#cases[@]} -gt 0 ] || { echo "no test cases in $binary"; exit 1; }
 not_implemented=0 bad=0
 for name in "${cases[@]}"; do
-  output=$(timeout 60 "$binary" "$name" 2>&1)
+  # Catch reads ',' as a filter separator and '[' as a tag: escape them (and '\\').
+  spec=${name//\\/\\\\}
+  spec=${spec//,/\\,}
+  spec=${spec//[/\\[}
+  output=$(timeout 60 "$binary" "$spec" 2>&1)
   status=$?
+  # A filter that matches nothing must not pass for a passing case.
+  if ! grep -qE "in 1 test case|test cases: +1 " <<<"$output"; then
+    echo "DID NOT RUN (exit $status): $name"; bad=$((bad + 1)); continue
+  fi
   if [ $status -eq 0 ]; then continue; fi
   if [ $status -ge 124 ] || grep -q "FATAL ERROR" <<<"$output"; then
     echo "CRASH (exit $status): $name"; bad=$((bad + 1))

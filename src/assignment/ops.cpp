@@ -1,6 +1,7 @@
 #include "assignment/ops.h"
 
 #include <algorithm>
+#include <charconv>
 #include <exception>
 
 #include "mesh/validate.h"
@@ -100,15 +101,45 @@ LocalRegion Ops::Recorder::region() const {
   return region;
 }
 
+// The recorder serves checked mode only (refusal check, local validation); otherwise the
+// mesh keeps its observer and every write costs the journal's hook alone.
+namespace {
+
+constexpr char prefix(ElementKind kind) {
+  switch (kind) {
+    case ElementKind::Vertex: return 'v';
+    case ElementKind::Halfedge: return 'h';
+    case ElementKind::Edge: return 'e';
+    case ElementKind::Face: return 'f';
+  }
+  return '?';
+}
+
+// to_string(element) without its temporaries for the usual live element ("e312"), which
+// every operation names; anything else (null, out of range, erased) goes to to_string.
+template <class Element>
+std::string name_of(const Mesh& mesh, Element element) {
+  const Index i = element.index();
+  if (element.mesh() != &mesh || i >= mesh.slots(Element::kind) || mesh.is_erased(Element::kind, i))
+    return to_string(element);
+  char text[16] = {prefix(Element::kind)};
+  const auto end = std::to_chars(text + 1, text + sizeof text, i).ptr;
+  return std::string(text, end);
+}
+
+}  // namespace
+
 Ops::Ops(Mesh& mesh, OpsOptions options)
     : mesh_(mesh),
       options_(options),
       track_(options.track ? options.track : &default_track()),
-      recorder_(std::make_unique<Recorder>(mesh, mesh.observer())) {
-  mesh_.set_observer(recorder_.get());
+      recorder_(options.checked ? std::make_unique<Recorder>(mesh, mesh.observer()) : nullptr) {
+  if (recorder_) mesh_.set_observer(recorder_.get());
 }
 
-Ops::~Ops() { mesh_.set_observer(recorder_->forward()); }
+Ops::~Ops() {
+  if (recorder_) mesh_.set_observer(recorder_->forward());
+}
 
 std::optional<Edge> Ops::flip(Edge e, std::string_view why) {
   return run<Edge>("flip_edge", e, why, track_->flip_edge);
@@ -126,35 +157,48 @@ std::optional<Face> Ops::triangulate(Face f, std::string_view why) {
 template <class Result, class Element, class Function>
 std::optional<Result> Ops::run(const char* name, Element element, std::string_view why,
                                Function function) {
-  const std::string target = to_string(element);
+  // Strings are built only where they are used (a journal step, a message): an operation
+  // itself costs a few hundred nanoseconds, and every allocation shows next to it.
+  const std::string target = name_of(mesh_, element);
   before_operation(name, target);
-  const std::string verb(name, std::string_view(name).find('_'));  // "flip_edge" -> "flip"
-  std::string label = verb + " " + target;
-  if (!why.empty()) label += " (" + std::string(why) + ")";
+  auto label = [&] {
+    const std::string_view verb(name, std::string_view(name).find('_'));  // "flip_edge" -> "flip"
+    std::string text;
+    text.reserve(verb.size() + target.size() + (why.empty() ? 1 : why.size() + 4));
+    text.append(verb).append(" ").append(target);
+    if (!why.empty()) text.append(" (").append(why).append(")");
+    return text;
+  };
   std::optional<Result> result;
   try {
     result = function(mesh_, element);
   } catch (const std::exception& error) {
-    recorder_->stop();
-    fail(label, "op #" + std::to_string(operations_) + " " + name + "(" + target +
-                    ") threw: " + error.what());
+    if (recorder_) recorder_->stop();
+    fail(label(), "op #" + std::to_string(operations_) + " " + name + "(" + target +
+                      ") threw: " + error.what());
     throw;
   }
-  recorder_->stop();
+  if (recorder_) recorder_->stop();
   if (!result) {
     ++refusals_;
+    if (!options_.checked) return result;
     const auto changed = recorder_->changed();
-    if (options_.checked && !changed.empty()) {
+    if (!changed.empty()) {
       const std::string message = "op #" + std::to_string(operations_) + " " + name + "(" +
                                   target + ") refused but changed " +
                                   element_name(changed[0].kind, changed[0].index);
-      fail(label + " refused", message);
+      fail(label() + " refused", message);
       throw OpsStopped(OpsStopped::Reason::InvariantBroken, message, changed);
     }
     return result;
   }
-  after_operation(std::string(name) + "(" + target + ")", label,
-                  {{Element::kind, element.index()}, {Result::kind, result->index()}});
+  if (options_.checked) {
+    after_operation(std::string(name) + "(" + target + ")", label(),
+                    {{Element::kind, element.index()}, {Result::kind, result->index()}});
+  } else if (options_.journal) {
+    options_.journal->commit(label(), StepKind::Operation,
+                             {{Element::kind, element.index()}, {Result::kind, result->index()}});
+  }
   return result;
 }
 
@@ -168,7 +212,7 @@ void Ops::before_operation(const char* name, const std::string& target) {
                      "operation budget of " + std::to_string(options_.budget) +
                          " exhausted before " + name + "(" + target + ")");
   ++operations_;
-  recorder_->start();
+  if (recorder_) recorder_->start();
 }
 
 void Ops::after_operation(const std::string& call, const std::string& label,

@@ -22,12 +22,22 @@ const Mesh& unobserved(const Mesh& mesh) {
 // Whether record i is touched for the first time in this step. A local operation touches a
 // handful of records, and scanning those is cheaper than a cache miss in the stamp array;
 // from kScan records on, the epoch set (seeded once with them) keeps large steps O(1).
+// Before scanning, a 64-bit filter on the index's low bits answers most first touches at
+// once: a setter calls this for every write, several times per record, so it is on the
+// journal's hottest path.
 template <class Record>
-bool first_touch(const std::vector<RecordImage<Record>>& pending, detail::EpochSet& seen, Index i) {
+bool first_touch(const std::vector<RecordImage<Record>>& pending, detail::EpochSet& seen,
+                 std::uint64_t& filter, Index i) {
   constexpr std::size_t kScan = 16;
   if (pending.size() >= kScan) return seen.insert(i);
-  for (const RecordImage<Record>& image : pending)
-    if (image.index == i) return false;
+  const std::uint64_t bit = std::uint64_t(1) << (i & 63u);
+  const bool maybe_seen = (filter & bit) != 0;
+  filter |= bit;
+  if (maybe_seen) {
+    // Newest first: an operation writes a record several times in a row (next, then prev).
+    for (auto image = pending.rbegin(); image != pending.rend(); ++image)
+      if (image->index == i) return false;
+  }
   if (pending.size() + 1 == kScan) {
     for (const RecordImage<Record>& image : pending) seen.insert(image.index);
     seen.insert(i);
@@ -54,12 +64,14 @@ void Journal::begin_step() {
   pending_.faces.clear();
   pending_.before = sizes_of(*mesh_);
   for (auto& set : seen_) set.clear();
+  for (auto& filter : filter_) filter = 0;
 }
 
 // Records at or beyond the step's starting sizes were allocated in it: they have no
 // before-image, and their after-images are read at commit.
-void Journal::save_halfedge(Index h) {
-  if (h < 2 * pending_.before.edges && first_touch(pending_.halfedges, seen_[kHalfedgeSet], h))
+inline void Journal::save_halfedge(Index h) {
+  if (h < 2 * pending_.before.edges &&
+      first_touch(pending_.halfedges, seen_[kHalfedgeSet], filter_[kHalfedgeSet], h))
     pending_.halfedges.push_back({h, mesh_->halfedge_record(h), {}});
 }
 
@@ -71,12 +83,14 @@ void Journal::before_write(ElementKind kind, Index i) {
       save_halfedge(2 * i + 1);
       return;
     case ElementKind::Vertex:
-      if (i < pending_.before.vertices && first_touch(pending_.vertices, seen_[kVertexSet], i))
+      if (i < pending_.before.vertices &&
+          first_touch(pending_.vertices, seen_[kVertexSet], filter_[kVertexSet], i))
         pending_.vertices.push_back(
             {i, {mesh_->vertex_halfedge(i), mesh_->vertex_position(i)}, {}});
       return;
     case ElementKind::Face:
-      if (i < pending_.before.faces && first_touch(pending_.faces, seen_[kFaceSet], i))
+      if (i < pending_.before.faces &&
+          first_touch(pending_.faces, seen_[kFaceSet], filter_[kFaceSet], i))
         pending_.faces.push_back({i, mesh_->face_halfedge(i), {}});
       return;
   }

@@ -256,6 +256,7 @@ class Journal final : public MeshObserver {
   // The pending step (whole arrays while garbage_collection() runs).
   detail::PendingDelta pending_;
   detail::EpochSet seen_[3];  // per record kind (vertex, halfedge, face): saved this step
+  std::uint64_t filter_[3] = {0, 0, 0};  // per record kind: bit i % 64 set when i may be saved
 };
 
 }  // namespace dgp

@@ -10,7 +10,11 @@
 
 namespace dgp {
 
-Journal::Reader::Reader(const Journal& journal) : journal_(&journal), mesh_(journal.initial_) {}
+// The copy gets room to double before its arrays move: the first seek past a split would
+// otherwise copy the whole mesh inside one step (a 15 ms stall on 100k faces).
+Journal::Reader::Reader(const Journal& journal) : journal_(&journal), mesh_(journal.initial_) {
+  mesh_.reserve(2 * mesh_.vertex_slots(), 2 * mesh_.edge_slots(), 2 * mesh_.face_slots());
+}
 
 // Copies the pointers of the steps appended since the last call. The journal only drops a
 // suffix and appends new steps, and path_ keeps its steps alive (so their addresses cannot

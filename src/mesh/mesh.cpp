@@ -82,14 +82,16 @@ void AttributeRegistry::compact_all(const std::vector<Index>& old_to_new, std::s
 
 }  // namespace detail
 
+// The element's name is built only on the way to a throw: this runs on every checked use.
 void Mesh::check(const detail::Handle& h, ElementKind kind, const char* call) const {
   const std::size_t n = slots(kind);
-  const std::string name = element_name(kind, h.index());
   if (h.index() >= n)
-    throw InvalidHandle(std::string(call) + ": " + name + " is out of range (the mesh has " +
-                        std::to_string(n) + " " + kind_name(kind) + " slots)");
+    throw InvalidHandle(std::string(call) + ": " + element_name(kind, h.index()) +
+                        " is out of range (the mesh has " + std::to_string(n) + " " +
+                        kind_name(kind) + " slots)");
   if (is_erased(kind, h.index()))
-    throw InvalidHandle(std::string(call) + ": " + name + "(erased) was erased");
+    throw InvalidHandle(std::string(call) + ": " + element_name(kind, h.index()) +
+                        "(erased) was erased");
 }
 
 // --- degrees ---
