@@ -11,7 +11,7 @@ option(DGP_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
 option(DGP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(DGP_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(DGP_BUILD_BENCH "Build the Google Benchmark programs (bench/)" OFF)
-option(DGP_BUILD_VIEWER "Build the GLFW + Dear ImGui viewer (src/viewer)" OFF)
+option(DGP_BUILD_VIEWER "Build the GLFW + Dear ImGui viewer (src/viewer) when its packages are found" ON)
 option(DGP_BUILD_CROSSCHECK "Build the reference-vs-OpenMesh cross-check (src/crosscheck)" ON)
 
 # Every dependency is a Debian package; nothing is vendored or downloaded.
@@ -42,6 +42,19 @@ if(DGP_BUILD_TESTS OR DGP_BUILD_CROSSCHECK)
 endif()
 
 add_subdirectory(src)
+
+# The viewer needs GLFW 3.3, OpenGL and Dear ImGui; without them it is skipped, not an error.
+if(DGP_BUILD_VIEWER)
+  find_package(glfw3 3.3 QUIET)
+  set(OpenGL_GL_PREFERENCE GLVND)
+  find_package(OpenGL QUIET)
+  pkg_check_modules(IMGUI QUIET IMPORTED_TARGET imgui)
+  if(glfw3_FOUND AND OpenGL_FOUND AND IMGUI_FOUND)
+    add_subdirectory(src/viewer)
+  else()
+    message(STATUS "Viewer skipped: GLFW 3.3, OpenGL or Dear ImGui (libimgui-dev) not found")
+  endif()
+endif()
 
 if(DGP_BUILD_TESTS)
   find_package(Catch2 2.13 REQUIRED)

@@ -11,3 +11,29 @@ target_link_libraries(dgp_bench_foundation PRIVATE dgp_mesh benchmark::benchmark
 # maybe-uninitialized when its property code is inlined into ours under the sanitizers.
 target_compile_options(dgp_bench_foundation PRIVATE
                        $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+
+# Local operations (A1 reference) per operation at 10k and 1M faces, beside OpenMesh's
+# flip/split/collapse, and the journal's overhead (bench/run.sh runs both programs).
+if(TARGET dgp_reference)
+  add_executable(dgp_bench_local_ops
+    local_ops.cpp
+    local_ops_data.cpp
+    local_ops_journal.cpp
+    datasets.cpp
+    openmesh_side.cpp
+  )
+  target_link_libraries(dgp_bench_local_ops PRIVATE dgp_assignment dgp_reference
+                        benchmark::benchmark OpenMeshCore)
+  target_compile_options(dgp_bench_local_ops PRIVATE
+                         $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+endif()
+
+# Query benchmarks: our TriangleBvh beside CGAL's AABB tree (bench/query_run.sh). CGAL is a
+# benchmark-only dependency (Debian libcgal-dev, header-only), found here and nowhere else.
+find_package(CGAL QUIET)
+if(CGAL_FOUND)
+  add_executable(dgp_bench_query query.cpp query_cgal.cpp)
+  target_link_libraries(dgp_bench_query PRIVATE dgp_query benchmark::benchmark CGAL::CGAL)
+else()
+  message(STATUS "CGAL not found (Debian: libcgal-dev): dgp_bench_query is not built")
+endif()

@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
-# Builds the foundation benchmarks in Release (build/bench), runs them and prints the table
-# of medians, ours vs OpenMesh. Extra arguments go to the benchmark program, e.g.
-#   bench/run.sh --benchmark_filter='validate|traverse'
+# Builds the benchmarks in Release (build/bench), runs them and prints the tables of medians,
+# ours vs OpenMesh: the foundation (dgp_bench_foundation) and the local operations with the
+# journal (dgp_bench_local_ops). Extra arguments go to both programs, e.g.
+#   bench/run.sh --benchmark_filter='validate|traverse|flip'
 # DGP_BENCH_REPETITIONS (default 5) sets the repetitions; DGP_BENCH_MODELS a colon-separated
-# list of extra mesh files to run on. Exit status 1 when a target is missed or a run failed.
+# list of extra mesh files for the foundation benchmarks; DGP_BENCH_PROGRAMS the programs
+# to run (default "foundation local_ops"). Exit status 1 when a target is missed or a run
+# failed.
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -14,9 +17,18 @@ generator=()
 cmake -S "$root" -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release \
   -DDGP_BUILD_BENCH=ON -DDGP_BUILD_TESTS=OFF -DDGP_CHECKED=OFF -DDGP_SANITIZE=OFF \
   -DDGP_WERROR=ON >/dev/null
-cmake --build "$build" -j "$(nproc)" --target dgp_bench_foundation
+programs=${DGP_BENCH_PROGRAMS:-foundation local_ops}
+targets=()
+for program in $programs; do targets+=("dgp_bench_$program"); done
+cmake --build "$build" -j "$(nproc)" --target "${targets[@]}"
 
-out="$build/foundation.json"
-"$build/bench/dgp_bench_foundation" --benchmark_out="$out" --benchmark_out_format=json "$@"
-echo
-python3 "$root/bench/summarize.py" "$out"
+status=0
+for program in $programs; do
+  out="$build/$program.json"
+  "$build/bench/dgp_bench_$program" --benchmark_out="$out" --benchmark_out_format=json "$@"
+  echo
+  summarize="$root/bench/summarize.py"
+  [ "$program" = foundation ] || summarize="$root/bench/summarize_$program.py"
+  python3 "$summarize" "$out" || status=1
+done
+exit $status

@@ -24,10 +24,12 @@ add_library(dgp_mesh
 target_include_directories(dgp_mesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dgp_mesh PUBLIC glm::glm dgp_options PRIVATE tinyobjloader::tinyobjloader_double)
 
+add_subdirectory(query)
 add_subdirectory(journal)
 add_subdirectory(assignment)
 # The cross-check needs the reference side, absent from the student release.
 if(DGP_BUILD_CROSSCHECK AND TARGET dgp_reference)
   add_subdirectory(crosscheck)
 endif()
+add_subdirectory(grader)
 add_subdirectory(cli)

@@ -43,7 +43,7 @@ function(dgp_add_stub_check name)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stubs_fail_cleanly.sh $<TARGET_FILE:${name}_on_stubs>)
 endfunction()
 
-set(local_ops_sources local_ops_test.cpp local_ops_random_test.cpp)
+set(local_ops_sources local_ops_test.cpp local_ops_random_test.cpp local_ops_expected_test.cpp)
 if(TARGET dgp_reference)
   dgp_add_track_test(local_ops_test reference ${local_ops_sources})
   dgp_add_stub_check(local_ops_test ${local_ops_sources})
@@ -53,6 +53,12 @@ else()
   dgp_add_track_test(local_ops_test student ${local_ops_sources})
 endif()
 add_subdirectory(cli)
+add_subdirectory(grader)
+# The viewer tests step reference runs: instructor tree only.
+if(TARGET dgp_viewer_core AND TARGET dgp_reference)
+  add_subdirectory(viewer)
+endif()
+include(${CMAKE_CURRENT_SOURCE_DIR}/query/tests.cmake OPTIONAL)
 
 # The reference-vs-OpenMesh cross-check (label "crosscheck": ctest -L crosscheck).
 if(TARGET dgp_crosscheck)

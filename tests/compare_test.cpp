@@ -4,6 +4,7 @@
 #include "mesh/compare.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <random>
 #include <vector>
@@ -283,6 +284,26 @@ TEST_CASE("compare rejects bad anchors", "[compare]") {
   const Mesh b = tetrahedron();
   CHECK_THROWS_AS(compare_meshes(a, a.halfedge(999), b, b.halfedge(0)), InvalidInput);
   CHECK_THROWS_AS(compare_meshes(a, b.halfedge(0), b, b.halfedge(0)), InvalidInput);
+}
+
+TEST_CASE("identical_records tells a bit-for-bit copy from any change", "[compare][records]") {
+  const Mesh mesh = icosphere(1);
+  Mesh copy = mesh;
+  CHECK(identical_records(mesh, copy));
+  SECTION("a position moved by one ulp") {
+    const glm::dvec3 p = copy.vertex(0).position();
+    copy.vertex(0).set_position({std::nextafter(p.x, 2.0), p.y, p.z});
+    CHECK_FALSE(identical_records(mesh, copy));
+  }
+  SECTION("a vertex's halfedge rotated") {
+    const Vertex v = copy.vertex(3);
+    v.set_halfedge(v.halfedge().twin().next());
+    CHECK_FALSE(identical_records(mesh, copy));
+  }
+  SECTION("an allocation") {
+    copy.new_vertex({0, 0, 0});
+    CHECK_FALSE(identical_records(mesh, copy));
+  }
 }
 
 }  // namespace

@@ -20,7 +20,8 @@ function(dgp_track_side name)
   target_link_libraries(dgp_${name} PUBLIC dgp_assignment)
 endfunction()
 
-dgp_track_side(student ${PROJECT_SOURCE_DIR}/student/local_ops.cpp)
+dgp_track_side(student ${PROJECT_SOURCE_DIR}/student/local_ops.cpp
+               ${PROJECT_SOURCE_DIR}/student/queries.cpp)
 
 # The student release has no reference/: that side is then simply absent.
 if(IS_DIRECTORY ${PROJECT_SOURCE_DIR}/reference)
@@ -32,5 +33,7 @@ if(IS_DIRECTORY ${PROJECT_SOURCE_DIR}/reference)
     ${PROJECT_SOURCE_DIR}/reference/collapse_face.cpp
     ${PROJECT_SOURCE_DIR}/reference/extra.cpp
     ${PROJECT_SOURCE_DIR}/reference/helpers.cpp
+    ${PROJECT_SOURCE_DIR}/reference/queries.cpp
+    ${PROJECT_SOURCE_DIR}/reference/queries_bvh.cpp
   )
 endif()

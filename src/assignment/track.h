@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "assignment/local_ops.h"
+#include "assignment/queries.h"
 #include "mesh/errors.h"
 
 // X(Type, function): every assignment function. Later assignments append to this list.
@@ -21,7 +22,12 @@
   X(TriangulateFace, triangulate_face) \
   X(CollapseFace, collapse_face)       \
   X(DissolveEdge, dissolve_edge)       \
-  X(ExtrudeFace, extrude_face)
+  X(ExtrudeFace, extrude_face)                         \
+  X(ClosestPointOnTriangle, closest_point_on_triangle) \
+  X(ClosestPointOnMesh, closest_point_on_mesh)         \
+  X(BuildBvh, build_bvh)                               \
+  X(ClosestPointBvh, closest_point_bvh)                \
+  X(RayTriangleIntersect, ray_triangle_intersect)
 
 #define DGP_DECLARE_FUNCTION(Type, function) Type function;
 #define DGP_TRACK_MEMBER(Type, function) Type* function = nullptr;

@@ -21,3 +21,25 @@ if(TARGET dgp_crosscheck)
   target_link_libraries(dgp PRIVATE dgp_crosscheck)
   target_compile_definitions(dgp PRIVATE DGP_HAVE_CROSSCHECK)
 endif()
+
+# Geometric queries: dgp compare.
+if(TARGET dgp_query)
+  target_sources(dgp PRIVATE cmd_compare.cpp)
+  target_link_libraries(dgp PRIVATE dgp_query)
+  target_compile_definitions(dgp PRIVATE DGP_HAVE_COMPARE)
+endif()
+
+# The grader: dgp grade, dgp replay, dgp grade-all.
+if(TARGET dgp_grader)
+  target_sources(dgp PRIVATE cmd_grade.cpp cmd_replay.cpp)
+  target_link_libraries(dgp PRIVATE dgp_grader)
+  if(TARGET dgp_grader_report)  # cmd_grade prints the table and writes results.json/JUnit
+    target_link_libraries(dgp PRIVATE dgp_grader_report)
+  endif()
+  target_compile_definitions(dgp PRIVATE DGP_HAVE_GRADER)
+endif()
+if(TARGET dgp_grader_batch)
+  target_sources(dgp PRIVATE cmd_grade_all.cpp)
+  target_link_libraries(dgp PRIVATE dgp_grader_batch)
+  target_compile_definitions(dgp PRIVATE DGP_HAVE_GRADE_ALL)
+endif()

@@ -13,6 +13,7 @@
 
 #include "assignment/track.h"
 #include "cli/commands.h"
+#include "mesh/compare.h"
 #include "mesh/io.h"
 #include "mesh/validate.h"
 
@@ -127,22 +128,6 @@ std::string refusal_reason(const std::string& op, const Mesh& mesh, Index i) {
   return "";
 }
 
-bool same_records(const Mesh& a, const Mesh& b) {
-  if (a.halfedge_slots() != b.halfedge_slots() || a.vertex_slots() != b.vertex_slots() ||
-      a.face_slots() != b.face_slots() || a.positions() != b.positions()) {
-    return false;
-  }
-  for (Index h = 0; h < a.halfedge_slots(); ++h) {
-    if (!(a.halfedge_record(h) == b.halfedge_record(h))) return false;
-  }
-  for (Index v = 0; v < a.vertex_slots(); ++v) {
-    if (a.vertex_halfedge(v) != b.vertex_halfedge(v)) return false;
-  }
-  for (Index f = 0; f < a.face_slots(); ++f) {
-    if (a.face_halfedge(f) != b.face_halfedge(f)) return false;
-  }
-  return true;
-}
 
 bool has_isolated_vertex(const Mesh& mesh) {
   for (Vertex v : mesh.vertices()) {
@@ -188,7 +173,7 @@ int run_apply(const ApplyArgs& args) {
     return kInvalid;
   }
   if (!result) {
-    if (before && !same_records(*before, mesh)) {
+    if (before && !identical_records(*before, mesh)) {
       print_error(args.file + ": " + call +
                   " refused but changed the mesh (a refusal must leave "
                   "it unchanged, bit for bit); " +

@@ -14,5 +14,15 @@ Command add_apply_command(CLI::App& app);      // dgp apply OP FILE --edge N ...
 #ifdef DGP_HAVE_CROSSCHECK
 Command add_crosscheck_command(CLI::App& app);  // dgp crosscheck local-ops FILE... [--ops N]
 #endif
+#ifdef DGP_HAVE_COMPARE
+Command add_compare_command(CLI::App& app);  // dgp compare A B [--json]
+#endif
+#ifdef DGP_HAVE_GRADER
+Command add_grade_command(CLI::App& app);   // dgp grade [--track T] [--submission P] ...
+Command add_replay_command(CLI::App& app);  // dgp replay TEST-ID [-o DIR]
+#endif
+#ifdef DGP_HAVE_GRADE_ALL
+Command add_grade_all_command(CLI::App& app);  // dgp grade-all DIR -j N --csv FILE
+#endif
 
 }  // namespace dgp::cli

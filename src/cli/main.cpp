@@ -52,6 +52,16 @@ int parse_and_run(int argc, char** argv) {
 #ifdef DGP_HAVE_CROSSCHECK
   commands.push_back(dgp::cli::add_crosscheck_command(app));
 #endif
+#ifdef DGP_HAVE_COMPARE
+  commands.push_back(dgp::cli::add_compare_command(app));
+#endif
+#ifdef DGP_HAVE_GRADER
+  commands.push_back(dgp::cli::add_grade_command(app));
+  commands.push_back(dgp::cli::add_replay_command(app));
+#endif
+#ifdef DGP_HAVE_GRADE_ALL
+  commands.push_back(dgp::cli::add_grade_all_command(app));
+#endif
   if (const std::string error = unknown_subcommand(argc, argv, commands); !error.empty()) {
     dgp::cli::print_error(error);
     return dgp::cli::kBadInput;

@@ -442,4 +442,21 @@ CompareResult compare_meshes_any_anchor(const Mesh& yours, Halfedge your_anchor,
   return best;
 }
 
+bool identical_records(const Mesh& a, const Mesh& b) {
+  if (a.halfedge_slots() != b.halfedge_slots() || a.vertex_slots() != b.vertex_slots() ||
+      a.face_slots() != b.face_slots() || a.positions() != b.positions()) {
+    return false;
+  }
+  for (Index h = 0; h < a.halfedge_slots(); ++h) {
+    if (!(a.halfedge_record(h) == b.halfedge_record(h))) return false;
+  }
+  for (Index v = 0; v < a.vertex_slots(); ++v) {
+    if (a.vertex_halfedge(v) != b.vertex_halfedge(v)) return false;
+  }
+  for (Index f = 0; f < a.face_slots(); ++f) {
+    if (a.face_halfedge(f) != b.face_halfedge(f)) return false;
+  }
+  return true;
+}
+
 }  // namespace dgp

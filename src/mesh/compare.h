@@ -53,4 +53,9 @@ CompareResult compare_meshes(const Mesh& yours, Halfedge your_anchor, const Mesh
 CompareResult compare_meshes_any_anchor(const Mesh& yours, Halfedge your_anchor,
                                         const Mesh& expected, const CompareOptions& options = {});
 
+// True when both meshes hold the same records bit for bit: slot counts, every halfedge,
+// vertex and face record, erased ones included, and every position. What "unchanged"
+// means for a refused operation [O(V + H + F)].
+bool identical_records(const Mesh& a, const Mesh& b);
+
 }  // namespace dgp

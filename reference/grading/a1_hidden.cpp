@@ -1,0 +1,73 @@
+// A1's hidden and after-due-date tests: instructor-only, like the rest of reference/, so
+// neither their definitions nor their data reach the student release. Compiled into the
+// judge (dgp_grader) only when this folder exists (src/grader/core.cmake).
+
+#include "grader/catalog_helpers.h"
+#include "mesh/primitives.h"
+
+namespace dgp::grader {
+namespace {
+
+using namespace entries;
+using K = TestKind;
+using O = OpKind;
+
+TestCase hidden(TestCase test, Visibility visibility = Visibility::Hidden, double timeout = 10) {
+  test.visibility = visibility;
+  test.timeout_seconds = timeout;
+  return test;
+}
+
+const MeshMaker kNefertiti = fixed([] { return scene("nefertiti.off"); });
+
+void add_core(std::vector<TestCase>& tests) {
+  tests.push_back(
+      hidden(single("A1.flip.pillow_refused", "A1",
+                    "flip_edge refuses an edge whose two faces share their third corner", O::Flip,
+                    K::Refusal, 2, fixed(pillow), on_edge(O::Flip, any_edge))));
+  tests.push_back(
+      hidden(sequence("A1.flip.random_scene", "A1", "flip_edge: 500 random flips on a scan",
+                      O::Flip, 2, kNefertiti, {{O::Flip, 1}}, 500)));
+  tests.push_back(hidden(
+      sequence("A1.split.random_torus_quads", "A1", "split_edge: 200 random splits on a quad torus",
+               O::Split, 3, jittered_by_seed([] { return torus(8, 6); }), {{O::Split, 1}}, 200)));
+  tests.push_back(
+      hidden(sequence("A1.split.random_scene", "A1", "split_edge: 500 random splits on a scan",
+                      O::Split, 3, kNefertiti, {{O::Split, 1}}, 500)));
+  tests.push_back(hidden(single(
+      "A1.collapse.quads", "A1", "collapse_edge: an edge between two quads", O::Collapse, K::Easy,
+      2, jittered_by_seed([] { return torus(8, 6); }), on_edge(O::Collapse, any_edge))));
+  tests.push_back(hidden(
+      sequence("A1.collapse.random_scene", "A1", "collapse_edge: 300 random collapses on a scan",
+               O::Collapse, 3, kNefertiti, {{O::Collapse, 1}}, 300),
+      Visibility::AfterDueDate));
+  tests.push_back(hidden(sequence(
+      "A1.triangulate.random_scene", "A1", "triangulate_face: 60 random faces of a polygon mesh",
+      O::Triangulate, 2, fixed([] { return scene("double-torus-example.off"); }),
+      {{O::Triangulate, 1}}, 60)));
+  tests.push_back(hidden(sequence("A1.mixed.random_cow", "A1",
+                                  "flips, splits and collapses: 2000 random operations on the cow",
+                                  O::Collapse, 2, fixed([] { return scene("cow.off"); }),
+                                  {{O::Flip, 1}, {O::Split, 1}, {O::Collapse, 1}}, 2000),
+                         Visibility::AfterDueDate, 20));
+}
+
+void add_extra(std::vector<TestCase>& tests) {
+  tests.push_back(
+      hidden(sequence("A1x.collapse_face.random_icosphere", "A1x",
+                      "collapse_face: 30 random faces of a jittered icosphere", O::CollapseFace, 1,
+                      jittered_by_seed([] { return icosphere(2); }), {{O::CollapseFace, 1}}, 30)));
+  tests.push_back(hidden(
+      sequence("A1x.extrude.random_torus", "A1x",
+               "extrude_face: 10 random faces of a quad torus, each ring moved out", O::Extrude, 1,
+               jittered_by_seed([] { return torus(8, 6); }), {{O::Extrude, 1}}, 10)));
+}
+
+}  // namespace
+
+void add_a1_hidden_tests(std::vector<TestCase>& tests) {
+  add_core(tests);
+  add_extra(tests);
+}
+
+}  // namespace dgp::grader

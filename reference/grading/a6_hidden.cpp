@@ -1,0 +1,42 @@
+// A6's hidden tests: instructor-only, like the rest of reference/. Compiled into the judge
+// (dgp_grader) only when this file exists (src/grader/core.cmake).
+
+#include "grader/catalog_helpers.h"
+#include "mesh/primitives.h"
+
+namespace dgp::grader {
+namespace {
+
+using namespace entries;
+
+TestCase hidden(TestCase test) {
+  test.visibility = Visibility::Hidden;
+  test.timeout_seconds = 20;
+  return test;
+}
+
+const MeshMaker kNefertiti = fixed([] { return scene("nefertiti.off"); });
+
+}  // namespace
+
+void add_a6_hidden_tests(std::vector<TestCase>& tests) {
+  tests.push_back(
+      hidden(query_test("A6.mesh.scene", "closest_point_on_mesh: 90 points around a scan",
+                        TestKind::Random, 3, kNefertiti, [](const Mesh& mesh, std::uint64_t seed) {
+                          return mesh_point_queries(QueryKind::Mesh, mesh, seed, 90);
+                        })));
+  tests.push_back(hidden(
+      query_test("A6.bvh.scene", "build_bvh and closest_point_bvh: 300 points around a scan",
+                 TestKind::Random, 4, kNefertiti, [](const Mesh& mesh, std::uint64_t seed) {
+                   std::vector<QueryItem> items{{QueryKind::BuildBvh}};
+                   for (const QueryItem& q : mesh_point_queries(QueryKind::Bvh, mesh, seed, 300))
+                     items.push_back(q);
+                   return items;
+                 })));
+  tests.push_back(hidden(query_test(
+      "A6.bvh.structure_grid", "build_bvh: a valid BVH of a jittered triangle grid", TestKind::Easy,
+      3, jittered_by_seed([] { return grid(12, 12); }, 0.3),
+      [](const Mesh&, std::uint64_t) { return std::vector<QueryItem>{{QueryKind::BuildBvh}}; })));
+}
+
+}  // namespace dgp::grader

@@ -1,0 +1,139 @@
+// dgp replay TEST-ID [-o DIR] [--track T] [--view]: reproduces one graded test. Writes its
+// input mesh (and the task, the expected mesh and, when valid, yours) into DIR, runs the
+// track's function on it in this process under checked Ops, and prints the judge's verdict
+// with the first mismatch; --view then opens the input in dgp-view. Exit 0 the test
+// passes, 1 it fails, 2 bad input (unknown test id, ...).
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/commands.h"
+#include "grader/catalog.h"
+#include "grader/expected.h"
+#include "grader/judge.h"
+#include "grader/runner.h"
+#include "mesh/io.h"
+#include "mesh/validate.h"
+
+namespace dgp::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ReplayArgs {
+  std::string id;
+  std::string out = "dgp-replay";
+  std::string track = "student";
+  bool expected_files = false;
+  bool view = false;
+};
+
+#ifdef DGP_VIEWER_PATH
+constexpr const char* kViewer = DGP_VIEWER_PATH;
+#else
+constexpr const char* kViewer = nullptr;
+#endif
+
+// Replaces this process by the viewer on the replayed input. \throw Error if it cannot.
+[[noreturn]] void open_viewer(const std::string& input_path) {
+  if (kViewer == nullptr) throw Error("--view: this build has no viewer (dgp-view)");
+  std::cout.flush();
+  execl(kViewer, "dgp-view", input_path.c_str(), static_cast<char*>(nullptr));
+  throw Error(std::string("--view: cannot start ") + kViewer);
+}
+
+grader::TestCase find_test(const std::string& id) {
+  for (grader::TestCase& test : grader::catalog()) {
+    if (test.id == id) return std::move(test);
+  }
+  throw InvalidInput("no graded test '" + id + "' (run 'dgp grade --list' for the ids)");
+}
+
+void print_outcomes(const grader::Expected& expected, const grader::RunResult& result) {
+  const std::size_t n = result.outcomes.size();
+  std::cout << "ran " << n << " of " << expected.operations.size() << " operations";
+  std::size_t refused = 0;
+  for (const grader::Outcome& outcome : result.outcomes)
+    refused += outcome.status == grader::OutcomeStatus::Refused;
+  std::cout << " (" << refused << " refused)\n";
+  if (n > 0 && !result.outcomes.back().message.empty())
+    std::cout << "last: " << grader::to_string(result.outcomes.back().status) << ": "
+              << result.outcomes.back().message << '\n';
+}
+
+// A6: the test's queries answered by the track in this process, judged like the grader.
+int replay_queries(const grader::TestCase& test, const Mesh& input, const std::string& input_path,
+                   const ReplayArgs& args) {
+  grader::Task task = grader::make_task(test, input, {}, args.track);
+  task.queries = test.make_queries(input, test.seed);
+  grader::write_task(task, fs::path(args.out) / "task.json");
+  Mesh mesh = input;
+  const grader::RunResult result = grader::execute_task(task, mesh);
+  std::cout << test.id << ": " << test.title << "\nseed " << test.seed << "\ninput: " << input_path
+            << "\nanswered " << result.answers.size() << " of " << task.queries.size()
+            << " queries\n";
+  const grader::Verdict verdict = grader::judge_queries(test, input, task.queries, result);
+  std::cout << (verdict.passed ? "passed" : "FAILED: " + verdict.reason) << '\n';
+  if (!verdict.passed) std::cout << verdict.details << '\n';
+  if (args.view) open_viewer(input_path);
+  return verdict.passed ? kSuccess : kInvalid;
+}
+
+int run_replay(const ReplayArgs& args) {
+  const grader::TestCase test = find_test(args.id);
+  const fs::path dir = args.out;
+  fs::create_directories(dir);
+  const std::string input_path = (dir / (test.id + ".input.obj")).string();
+  write_mesh(grader::make_input(test), input_path);
+  const Mesh input = read_mesh(input_path).mesh;
+  if (test.make_queries) return replay_queries(test, input, input_path, args);
+  const bool from_files = args.expected_files || !grader::reference_available();
+  const grader::Expected expected =
+      from_files ? grader::load_expected(test, input, grader::default_expected_dir())
+                 : grader::compute_expected(test, input);
+  write_mesh(expected.mesh, (dir / (test.id + ".expected.obj")).string());
+  const grader::Task task = grader::make_task(test, input, expected.operations, args.track);
+  grader::write_task(task, dir / "task.json");
+  Mesh yours = input;
+  const grader::RunResult result = grader::execute_task(task, yours);
+  std::cout << test.id << ": " << test.title << "\nseed " << test.seed << "\ninput: " << input_path
+            << '\n';
+  if (kViewer && !args.view) std::cout << "(add --view to open it in dgp-view)\n";
+  print_outcomes(expected, result);
+  if (validate(yours).ok()) write_mesh(yours, (dir / (test.id + ".yours.obj")).string());
+  const grader::Verdict verdict = grader::judge_local_ops(test, input, expected, result, yours);
+  std::cout << (verdict.passed ? "passed" : "FAILED: " + verdict.reason) << '\n';
+  if (!verdict.passed) std::cout << verdict.details << '\n';
+  if (args.view) open_viewer(input_path);
+  return verdict.passed ? kSuccess : kInvalid;
+}
+
+}  // namespace
+
+Command add_replay_command(CLI::App& app) {
+  auto args = std::make_shared<ReplayArgs>();
+  CLI::App* sub =
+      app.add_subcommand("replay", "Reproduce one graded test and show its first mismatch.");
+  sub->add_option("TEST-ID", args->id, "the test's id, as 'dgp grade' printed it")->required();
+  sub->add_option("-o,--out", args->out,
+                  "folder for the input, expected and result meshes (default dgp-replay)");
+  sub->add_option("--track", args->track, "whose functions to run: student (default) or reference")
+      ->check(CLI::IsMember({"student", "reference"}));
+  sub->add_flag("--expected-files", args->expected_files,
+                "use tests/expected even when the reference is linked");
+  sub->add_flag("--view", args->view, "then open the input in the viewer (dgp-view)");
+  sub->footer(
+      "Writes DIR/TEST-ID.input.obj, DIR/TEST-ID.expected.obj, DIR/task.json and, when your result "
+      "is\n"
+      "valid, DIR/TEST-ID.yours.obj. Your function runs in this process under checked Ops.\n"
+      "Exit status: 0 the test passes, 1 it fails, 2 bad input (unknown id, no expected results).");
+  return {sub, [args] { return run_guarded(args->id, [&] { return run_replay(*args); }); }};
+}
+
+}  // namespace dgp::cli

@@ -1,0 +1,158 @@
+// A1's visible tests (handout A1). Hidden and after-due-date tests live in
+// reference/grading/a1_hidden.cpp. A1 (core: flip, split, collapse, triangulate) is worth
+// 100 points with its hidden tests; A1x (extra credit: collapse_face, dissolve, extrude) 15.
+
+#include "assignment/track.h"
+#include "grader/catalog_helpers.h"
+#include "mesh/primitives.h"
+
+namespace dgp::grader {
+namespace {
+
+using namespace entries;
+using K = TestKind;
+using O = OpKind;
+
+const MeshMaker kGrid = jittered_by_seed([] { return grid(4, 4); });
+const MeshMaker kQuadGrid = jittered_by_seed([] { return grid(3, 3, false); });
+const MeshMaker kIcosphere = jittered_by_seed([] { return icosphere(1); });
+
+void add_flip(std::vector<TestCase>& tests) {
+  tests.push_back(single("A1.flip.interior", "A1", "flip_edge: an interior edge of a triangle grid",
+                         O::Flip, K::Easy, 4, kGrid, on_edge(O::Flip, is_interior_edge)));
+  tests.push_back(single("A1.flip.near_boundary", "A1",
+                         "flip_edge: an interior edge with an endpoint on the boundary", O::Flip,
+                         K::Boundary, 3, kGrid, on_edge(O::Flip, touches_boundary)));
+  tests.push_back(single("A1.flip.quads", "A1", "flip_edge: an edge between two quads", O::Flip,
+                         K::Easy, 3, kQuadGrid, on_edge(O::Flip, is_interior_edge)));
+  tests.push_back(single("A1.flip.boundary_refused", "A1", "flip_edge refuses a boundary edge",
+                         O::Flip, K::Refusal, 3, kGrid, on_edge(O::Flip, is_boundary_edge)));
+  tests.push_back(single("A1.flip.degree3_refused", "A1",
+                         "flip_edge refuses an edge of a tetrahedron (c and d already joined)",
+                         O::Flip, K::Refusal, 3, jittered_by_seed(tetrahedron, 0.1),
+                         on_edge(O::Flip, any_edge)));
+  tests.push_back(sequence("A1.flip.random_icosphere", "A1",
+                           "flip_edge: 300 random flips on a jittered icosphere", O::Flip, 4,
+                           jittered_by_seed([] { return icosphere(2); }), {{O::Flip, 1}}, 300));
+}
+
+void add_split(std::vector<TestCase>& tests) {
+  tests.push_back(single("A1.split.interior", "A1",
+                         "split_edge: an interior edge of a triangle grid", O::Split, K::Easy, 4,
+                         kGrid, on_edge(O::Split, is_interior_edge)));
+  tests.push_back(single("A1.split.boundary", "A1", "split_edge: a boundary edge", O::Split,
+                         K::Boundary, 4, kGrid, on_edge(O::Split, is_boundary_edge)));
+  tests.push_back(single("A1.split.quads", "A1", "split_edge: an edge between two quads of a cube",
+                         O::Split, K::Easy, 3, jittered_by_seed(cube, 0.1),
+                         on_edge(O::Split, any_edge)));
+  tests.push_back(single(
+      "A1.split.triangle_quad", "A1", "split_edge: an edge between a triangle and a quad", O::Split,
+      K::Easy, 3, jittered_by_seed([] { return uv_sphere(6, 4); }), on_edge(O::Split, [](Edge e) {
+        return e.halfedge().face().degree() != e.halfedge().twin().face().degree();
+      })));
+  tests.push_back(sequence("A1.split.random_disk", "A1",
+                           "split_edge: 300 random splits on a jittered disk", O::Split, 4,
+                           jittered_by_seed([] { return disk(3, 6); }), {{O::Split, 1}}, 300));
+}
+
+void add_collapse(std::vector<TestCase>& tests) {
+  tests.push_back(single("A1.collapse.interior", "A1", "collapse_edge: an interior edge",
+                         O::Collapse, K::Easy, 4, kGrid, on_edge(O::Collapse, is_interior_edge)));
+  tests.push_back(single("A1.collapse.boundary", "A1", "collapse_edge: a boundary edge",
+                         O::Collapse, K::Boundary, 4, kGrid,
+                         on_edge(O::Collapse, is_boundary_edge)));
+  tests.push_back(single("A1.collapse.lone_triangle_refused", "A1",
+                         "collapse_edge refuses an edge of a lone triangle (rule 1)", O::Collapse,
+                         K::Refusal, 3, fixed(single_triangle), on_edge(O::Collapse, any_edge)));
+  tests.push_back(
+      single("A1.collapse.link_refused", "A1",
+             "collapse_edge refuses an edge failing the link condition (rule 3)", O::Collapse,
+             K::Refusal, 3, fixed(starred_icosahedron), [](const Mesh& mesh, std::uint64_t) {
+               const Halfedge h = mesh.face(mesh.n_faces() - 3).halfedge();
+               return operation_between(O::Collapse, mesh, h.vertex().index(), h.tip().index());
+             }));
+  tests.push_back(single("A1.collapse.tetrahedron_refused", "A1",
+                         "collapse_edge refuses an edge of a tetrahedron (rule 5)", O::Collapse,
+                         K::Refusal, 3, jittered_by_seed(tetrahedron, 0.1),
+                         on_edge(O::Collapse, any_edge)));
+  tests.push_back(
+      single("A1.collapse.boundary_endpoints_refused", "A1",
+             "collapse_edge refuses an interior edge whose ends are on the boundary (rule 4)",
+             O::Collapse, K::Refusal, 3, jittered_by_seed([] { return grid(3, 1); }),
+             on_edge(O::Collapse, [](Edge e) { return !e.is_boundary(); })));
+  tests.push_back(sequence("A1.collapse.random_icosphere", "A1",
+                           "collapse_edge: 150 random collapses on a jittered icosphere",
+                           O::Collapse, 4, jittered_by_seed([] { return icosphere(2); }),
+                           {{O::Collapse, 1}}, 150));
+  tests.push_back(sequence("A1.mixed.random_grid", "A1",
+                           "flips, splits and collapses: 600 random operations on a jittered grid",
+                           O::Collapse, 2, jittered_by_seed([] { return grid(6, 6); }),
+                           {{O::Flip, 1}, {O::Split, 1}, {O::Collapse, 1}}, 600));
+}
+
+void add_triangulate(std::vector<TestCase>& tests) {
+  tests.push_back(single("A1.triangulate.quad", "A1", "triangulate_face: a quad of a cube",
+                         O::Triangulate, K::Easy, 3, jittered_by_seed(cube, 0.1),
+                         on_face(O::Triangulate, any_halfedge)));
+  tests.push_back(single("A1.triangulate.hexagon", "A1", "triangulate_face: a hexagon",
+                         O::Triangulate, K::Easy, 3, fixed(hexagon_fan),
+                         [](const Mesh& mesh, std::uint64_t) {
+                           return operation_between(O::Triangulate, mesh, 0, 1);
+                         }));
+  tests.push_back(single("A1.triangulate.triangle_unchanged", "A1",
+                         "triangulate_face returns a triangle unchanged", O::Triangulate, K::Easy,
+                         2, kIcosphere, on_face(O::Triangulate, any_halfedge)));
+  tests.push_back(single(
+      "A1.triangulate.boundary_quad", "A1", "triangulate_face: a quad with an edge on the boundary",
+      O::Triangulate, K::Boundary, 3, kQuadGrid,
+      on_face(O::Triangulate, [](Halfedge h) { return h.twin().is_boundary(); })));
+  tests.push_back(single("A1.triangulate.chord_refused", "A1",
+                         "triangulate_face refuses when the fan would duplicate an edge",
+                         O::Triangulate, K::Refusal, 3, fixed(quad_with_chord),
+                         [](const Mesh& mesh, std::uint64_t) {
+                           return operation_between(O::Triangulate, mesh, 0, 1);
+                         }));
+  tests.push_back(sequence("A1.triangulate.random_torus", "A1",
+                           "triangulate_face: 40 random faces of a jittered quad torus",
+                           O::Triangulate, 3, jittered_by_seed([] { return torus(8, 6); }),
+                           {{O::Triangulate, 1}}, 40));
+}
+
+void add_extra(std::vector<TestCase>& tests) {
+  tests.push_back(single("A1x.collapse_face.interior", "A1x",
+                         "collapse_face: a triangle of an icosphere", O::CollapseFace, K::Easy, 2,
+                         kIcosphere, on_face(O::CollapseFace, any_halfedge)));
+  tests.push_back(single(
+      "A1x.collapse_face.boundary_refused", "A1x",
+      "collapse_face refuses a face with a corner on the boundary", O::CollapseFace, K::Refusal, 1,
+      kGrid, on_face(O::CollapseFace, [](Halfedge h) { return h.twin().is_boundary(); })));
+  tests.push_back(single("A1x.collapse_face.quad", "A1x", "collapse_face: a quad of a torus",
+                         O::CollapseFace, K::Easy, 1, jittered_by_seed([] { return torus(8, 6); }),
+                         on_face(O::CollapseFace, any_halfedge)));
+  tests.push_back(single("A1x.dissolve.interior", "A1x", "dissolve_edge: an interior edge",
+                         O::Dissolve, K::Easy, 2, kIcosphere, on_edge(O::Dissolve, any_edge)));
+  tests.push_back(single("A1x.dissolve.boundary_refused", "A1x",
+                         "dissolve_edge refuses a boundary edge", O::Dissolve, K::Refusal, 1, kGrid,
+                         on_edge(O::Dissolve, is_boundary_edge)));
+  tests.push_back(sequence("A1x.dissolve.random_grid", "A1x",
+                           "dissolve_edge: 30 random dissolves on a jittered grid", O::Dissolve, 2,
+                           jittered_by_seed([] { return grid(5, 5); }), {{O::Dissolve, 1}}, 30));
+  tests.push_back(single("A1x.extrude.triangle", "A1x", "extrude_face: a triangle of an icosphere",
+                         O::Extrude, K::Easy, 2, kIcosphere, on_face(O::Extrude, any_halfedge)));
+  tests.push_back(single("A1x.extrude.boundary_quad", "A1x",
+                         "extrude_face: a quad with an edge on the boundary", O::Extrude,
+                         K::Boundary, 2, kQuadGrid,
+                         on_face(O::Extrude, [](Halfedge h) { return h.twin().is_boundary(); })));
+}
+
+}  // namespace
+
+void add_a1_tests(std::vector<TestCase>& tests) {
+  add_flip(tests);
+  add_split(tests);
+  add_collapse(tests);
+  add_triangulate(tests);
+  add_extra(tests);
+}
+
+}  // namespace dgp::grader

@@ -1,0 +1,206 @@
+// A6's visible tests (handout A6: closest points, BVH, rays). Judged by judge_queries()
+// against the framework's queries; hidden tests in reference/grading/a6_hidden.cpp. A6 is
+// worth 50 points with its hidden tests (40 visible).
+
+#include <random>
+
+#include "grader/catalog_helpers.h"
+#include "mesh/geometry.h"
+#include "mesh/primitives.h"
+
+namespace dgp::grader {
+
+namespace entries {
+
+TestCase query_test(std::string id, std::string title, TestKind kind, double points, MeshMaker mesh,
+                    QueryMaker queries) {
+  TestCase test;
+  test.id = std::move(id);
+  test.assignment = "A6";
+  test.title = std::move(title);
+  test.kind = kind;
+  test.points = points;
+  test.make_mesh = std::move(mesh);
+  test.make_queries = std::move(queries);
+  return test;
+}
+
+std::vector<QueryItem> mesh_point_queries(QueryKind kind, const Mesh& mesh, std::uint64_t seed,
+                                          std::size_t count) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(0, 1);
+  const BoundingBox box = bounding_box(mesh);
+  const glm::dvec3 size = box.max - box.min;
+  std::vector<QueryItem> items;
+  for (std::size_t k = 0; k < count; ++k) {
+    QueryItem q;
+    q.kind = kind;
+    if (k % 3 == 0) {
+      q.p = box.min - 0.25 * size + 1.5 * glm::dvec3(unit(rng), unit(rng), unit(rng)) * size;
+    } else if (k % 3 == 1) {
+      q.p = mesh.vertex(Index(rng() % mesh.n_vertices())).position();
+    } else {
+      const Halfedge h = mesh.edge(Index(rng() % mesh.n_edges())).halfedge();
+      q.p = h.vertex().position() + unit(rng) * (h.tip().position() - h.vertex().position());
+    }
+    items.push_back(q);
+  }
+  return items;
+}
+
+}  // namespace entries
+
+namespace {
+
+using namespace entries;
+using K = TestKind;
+using Rng = std::mt19937_64;
+
+double unit(Rng& rng) { return std::uniform_real_distribution<double>(0, 1)(rng); }
+glm::dvec3 random_point(Rng& rng, double extent) {
+  return extent * glm::dvec3(2 * unit(rng) - 1, 2 * unit(rng) - 1, 2 * unit(rng) - 1);
+}
+
+QueryItem triangle_query(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b,
+                         const glm::dvec3& c) {
+  return {QueryKind::Triangle, p, glm::dvec3(0.0), a, b, c, 0};
+}
+
+// `count` items made by `make(rng, k)`, seeded by the test.
+QueryMaker drawn(std::size_t count, std::function<QueryItem(Rng&, std::size_t)> make) {
+  return [count, make = std::move(make)](const Mesh&, std::uint64_t seed) {
+    Rng rng(seed);
+    std::vector<QueryItem> items;
+    for (std::size_t k = 0; k < count; ++k) items.push_back(make(rng, k));
+    return items;
+  };
+}
+
+QueryItem random_triangle_query(Rng& rng, std::size_t) {
+  return triangle_query(random_point(rng, 2), random_point(rng, 1), random_point(rng, 1),
+                        random_point(rng, 1));
+}
+
+// Collinear corners, a repeated corner, a single point, and a sliver 1e-10 thick.
+QueryItem degenerate_triangle_query(Rng& rng, std::size_t k) {
+  const glm::dvec3 a = random_point(rng, 1), b = random_point(rng, 1), p = random_point(rng, 2);
+  switch (k % 4) {
+    case 0: return triangle_query(p, a, b, a + (3 * unit(rng) - 1) * (b - a));
+    case 1: return triangle_query(p, a, b, k % 8 == 1 ? b : a);
+    case 2: return triangle_query(p, a, a, a);
+    default: return triangle_query(p, a, b, 0.5 * (a + b) + glm::dvec3(1e-10, 0, 0));
+  }
+}
+
+// Query points exactly at a corner, on a side, inside, or off a side in the plane.
+QueryItem feature_query(Rng& rng, std::size_t k) {
+  const glm::dvec3 a = random_point(rng, 1), b = random_point(rng, 1), c = random_point(rng, 1);
+  const glm::dvec3 t[3] = {a, b, c};
+  const std::size_t i = rng() % 3;
+  const glm::dvec3 u = t[i], w = t[(i + 1) % 3];
+  const double s = unit(rng);
+  switch (k % 4) {
+    case 0: return triangle_query(u, a, b, c);
+    case 1: return triangle_query(u + s * (w - u), a, b, c);
+    case 2: return triangle_query((a + b + c) / 3.0 + 0.3 * s * (u - (a + b + c) / 3.0), a, b, c);
+    default: return triangle_query(u + (1 + s) * (w - u), a, b, c);  // past a corner, in line
+  }
+}
+
+QueryItem ray_query(const glm::dvec3& o, const glm::dvec3& d, const glm::dvec3& a,
+                    const glm::dvec3& b, const glm::dvec3& c) {
+  return {QueryKind::Ray, o, d, a, b, c, 0};
+}
+
+// Rays aimed at a random point of the plane near the triangle: about half hit.
+QueryItem random_ray(Rng& rng, std::size_t k) {
+  const glm::dvec3 a = random_point(rng, 1), b = random_point(rng, 1), c = random_point(rng, 1);
+  const glm::dvec3 o = random_point(rng, 3);
+  const double u = 1.4 * unit(rng) - 0.2, v = 1.4 * unit(rng) - 0.2;
+  const glm::dvec3 target = (1 - u - v) * a + u * b + v * c;
+  return ray_query(o, (k % 5 == 4 ? -1.0 : 1.0) * (target - o), a, b, c);  // some point away
+}
+
+// Zero-area triangles (always a miss), rays in the plane, and rays through corners and sides.
+QueryItem degenerate_ray(Rng& rng, std::size_t k) {
+  const glm::dvec3 a = random_point(rng, 1), b = random_point(rng, 1), c = random_point(rng, 1);
+  const glm::dvec3 o = random_point(rng, 3);
+  switch (k % 5) {
+    case 0: return ray_query(o, a - o, a, b, a + 2.0 * (b - a));
+    case 1: return ray_query(o, b - o, a, b, b);
+    case 2: return ray_query(a - (b - a), b - a, a, b, c);     // along a side, in the plane
+    case 3: return ray_query(o, c - o, a, b, c);               // through a corner
+    default: return ray_query(o, 0.5 * (a + b) - o, a, b, c);  // through a side's midpoint
+  }
+}
+
+const MeshMaker kSphere2 = jittered_by_seed([] { return icosphere(2); }, 0.1);
+const MeshMaker kSphere3 = jittered_by_seed([] { return icosphere(3); }, 0.1);
+
+void add_triangle(std::vector<TestCase>& tests) {
+  tests.push_back(query_test("A6.triangle.random", "closest_point_on_triangle: 300 random queries",
+                             K::Random, 5, fixed(single_triangle),
+                             drawn(300, random_triangle_query)));
+  tests.push_back(query_test(
+      "A6.triangle.degenerate", "closest_point_on_triangle: collinear, repeated and sliver corners",
+      K::Boundary, 4, fixed(single_triangle), drawn(200, degenerate_triangle_query)));
+  tests.push_back(query_test("A6.triangle.on_features",
+                             "closest_point_on_triangle: points at corners, on sides, inside",
+                             K::Boundary, 4, fixed(single_triangle), drawn(200, feature_query)));
+  tests.push_back(
+      query_test("A6.triangle.bad_input", "closest_point_on_triangle throws InvalidInput for a NaN",
+                 K::Refusal, 2, fixed(single_triangle), [](const Mesh&, std::uint64_t) {
+                   return std::vector<QueryItem>{{QueryKind::BadInput, glm::dvec3(0.0),
+                                                  glm::dvec3(0.0), glm::dvec3(0, 0, 0),
+                                                  glm::dvec3(1, 0, 0), glm::dvec3(0, 1, 0), 0}};
+                 }));
+}
+
+void add_mesh_and_bvh(std::vector<TestCase>& tests) {
+  tests.push_back(query_test("A6.mesh.naive",
+                             "closest_point_on_mesh: 90 points around a jittered icosphere",
+                             K::Random, 5, kSphere2, [](const Mesh& mesh, std::uint64_t seed) {
+                               return mesh_point_queries(QueryKind::Mesh, mesh, seed, 90);
+                             }));
+  tests.push_back(query_test(
+      "A6.bvh.structure", "build_bvh: a valid BVH of a jittered icosphere", K::Easy, 5, kSphere3,
+      [](const Mesh&, std::uint64_t) { return std::vector<QueryItem>{{QueryKind::BuildBvh}}; }));
+  tests.push_back(query_test("A6.bvh.same_answers",
+                             "closest_point_bvh: 300 points, the same answers as the naive query",
+                             K::Random, 5, kSphere3, [](const Mesh& mesh, std::uint64_t seed) {
+                               return mesh_point_queries(QueryKind::Bvh, mesh, seed, 300);
+                             }));
+  // The one figure measured in the untrusted runner: a performance check, so faking it
+  // gains these points only. Both loops run in the same process, so the ratio does not
+  // depend on the machine's speed.
+  TestCase timing =
+      query_test("A6.bvh.timing_ratio",
+                 "closest_point_bvh is 10 times as fast as the naive query (icosphere 5)", K::Easy,
+                 4, fixed([] { return icosphere(5); }), [](const Mesh&, std::uint64_t) {
+                   QueryItem q{QueryKind::Timing};
+                   q.count = 40;
+                   return std::vector<QueryItem>{q};
+                 });
+  timing.timeout_seconds = 30;
+  timing.min_speedup = 10;
+  tests.push_back(std::move(timing));
+}
+
+void add_ray(std::vector<TestCase>& tests) {
+  tests.push_back(query_test("A6.ray.random", "ray_triangle_intersect: 300 random rays", K::Random,
+                             4, fixed(single_triangle), drawn(300, random_ray)));
+  tests.push_back(query_test("A6.ray.degenerate",
+                             "ray_triangle_intersect: zero-area triangles, rays in the plane, "
+                             "through corners and sides",
+                             K::Boundary, 2, fixed(single_triangle), drawn(200, degenerate_ray)));
+}
+
+}  // namespace
+
+void add_a6_tests(std::vector<TestCase>& tests) {
+  add_triangle(tests);
+  add_mesh_and_bvh(tests);
+  add_ray(tests);
+}
+
+}  // namespace dgp::grader

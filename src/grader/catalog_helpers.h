@@ -1,0 +1,84 @@
+#pragma once
+// Shorthands for defining catalog entries (catalog_a1.cpp, reference/grading/*.cpp).
+
+#include <string>
+#include <utility>
+
+#include "grader/catalog.h"
+#include "grader/generators.h"
+
+namespace dgp::grader::entries {
+
+using MeshMaker = std::function<Mesh(std::uint64_t seed)>;
+
+// A test of one fixed operation, chosen on the input by `choose`.
+inline TestCase single(std::string id, std::string assignment, std::string title, OpKind op,
+                       TestKind kind, double points, MeshMaker mesh,
+                       std::function<OperationSpec(const Mesh&, std::uint64_t)> choose) {
+  TestCase test;
+  test.id = std::move(id);
+  test.assignment = std::move(assignment);
+  test.title = std::move(title);
+  test.op = op;
+  test.kind = kind;
+  test.points = points;
+  test.make_mesh = std::move(mesh);
+  test.make_operations = [choose = std::move(choose)](const Mesh& input, std::uint64_t seed) {
+    return std::vector<OperationSpec>{choose(input, seed)};
+  };
+  return test;
+}
+
+// A seeded random sequence of `count` operations drawn from `mix`.
+inline TestCase sequence(std::string id, std::string assignment, std::string title, OpKind op,
+                         double points, MeshMaker mesh, std::vector<std::pair<OpKind, double>> mix,
+                         std::size_t count) {
+  TestCase test;
+  test.id = std::move(id);
+  test.assignment = std::move(assignment);
+  test.title = std::move(title);
+  test.op = op;
+  test.kind = TestKind::Random;
+  test.points = points;
+  test.make_mesh = std::move(mesh);
+  test.random = {std::move(mix), count};
+  return test;
+}
+
+// `op` on an edge accepted by `accept`, picked by the seed.
+inline auto on_edge(OpKind op, std::function<bool(Edge)> accept) {
+  return [op, accept = std::move(accept)](const Mesh& mesh, std::uint64_t seed) {
+    return edge_operation(op, mesh, seed, accept);
+  };
+}
+
+// `op` on a face reached through a halfedge accepted by `accept`.
+inline auto on_face(OpKind op, std::function<bool(Halfedge)> accept) {
+  return [op, accept = std::move(accept)](const Mesh& mesh, std::uint64_t seed) {
+    return face_operation(op, mesh, seed, accept);
+  };
+}
+
+inline bool any_edge(Edge) { return true; }
+inline bool any_halfedge(Halfedge) { return true; }
+
+// A mesh maker that ignores the seed, or jitters with it.
+inline MeshMaker fixed(std::function<Mesh()> make) {
+  return [make = std::move(make)](std::uint64_t) { return make(); };
+}
+inline MeshMaker jittered_by_seed(std::function<Mesh()> make, double fraction = 0.2) {
+  return [make = std::move(make), fraction](std::uint64_t seed) {
+    return jittered(make(), fraction, seed);
+  };
+}
+
+// A6: a query test; `queries` draws its items on the input with the test's seed.
+using QueryMaker = std::function<std::vector<QueryItem>(const Mesh& input, std::uint64_t seed)>;
+TestCase query_test(std::string id, std::string title, TestKind kind, double points, MeshMaker mesh,
+                    QueryMaker queries);
+// `count` queries of `kind` (Mesh or Bvh) on `mesh`: a third random points in 1.5 times its
+// box, a third at vertices, a third on edges (catalog_a6.cpp).
+std::vector<QueryItem> mesh_point_queries(QueryKind kind, const Mesh& mesh, std::uint64_t seed,
+                                          std::size_t count);
+
+}  // namespace dgp::grader::entries

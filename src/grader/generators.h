@@ -1,0 +1,52 @@
+#pragma once
+// Input generators for the catalog: primitives, scenes, jittered meshes, small hand-made
+// meshes for refusal cases, operation choosers, and seeded random operation sequences.
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "assignment/track.h"
+#include "grader/catalog.h"
+
+namespace dgp::grader {
+
+// A copy of `mesh` whose vertices moved by at most `fraction` of their shortest edge.
+Mesh jittered(Mesh mesh, double fraction, std::uint64_t seed);
+// scenes/NAME (an .off file of the source tree). \throw IOError when unreadable.
+Mesh scene(const std::string& name);
+
+// Small hand-made meshes for refusal cases.
+Mesh single_triangle();
+Mesh pillow();               // two triangles glued along their boundary: every flip has c == d
+Mesh starred_icosahedron();  // an icosahedron with one face split 1-to-3 (a link-condition case)
+Mesh quad_with_chord();      // a quad whose opposite corners 0 and 2 are joined outside it
+Mesh hexagon_fan();          // a hexagon surrounded by triangles
+
+// The mesh as the runner will read it from an OBJ file: packed, rebuilt from its soup.
+Mesh canonical(const Mesh& mesh);
+
+// Operation choosers: `op` on the edge (or the face left of the halfedge) that satisfies
+// `accept`, picked by `seed` among all that do. \throw InvalidInput when none does.
+OperationSpec edge_operation(OpKind op, const Mesh& mesh, std::uint64_t seed,
+                             const std::function<bool(Edge)>& accept);
+OperationSpec face_operation(OpKind op, const Mesh& mesh, std::uint64_t seed,
+                             const std::function<bool(Halfedge)>& accept);
+// The operation on the halfedge between the vertices at soup indices a and b of `mesh`.
+OperationSpec operation_between(OpKind op, const Mesh& mesh, Index a, Index b);
+
+// Edge predicates.
+bool is_interior_edge(Edge e);  // not boundary, neither endpoint on the boundary
+bool touches_boundary(Edge e);  // interior edge with an endpoint on the boundary
+bool is_boundary_edge(Edge e);
+
+// Draws `sequence.count` operations on `input` by running them on a copy with `track`
+// (the reference): each addresses an element that exists when it runs.
+std::vector<OperationSpec> random_operations(const Mesh& input, const RandomSequence& sequence,
+                                             std::uint64_t seed, const Track& track);
+
+// The extrude offset for face f: a tenth of its mean edge length along its normal.
+glm::dvec3 extrude_offset(Face f);
+
+}  // namespace dgp::grader

@@ -1,0 +1,233 @@
+#include "grader/grade.h"
+
+#include <atomic>
+#include <chrono>
+#include <cstdlib>
+#include <exception>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "grader/catalog.h"
+#include "grader/expected.h"
+#include "grader/judge.h"
+#include "grader/launch.h"
+#include "grader/raw_dump.h"
+#include "mesh/errors.h"
+#include "mesh/io.h"
+#ifdef DGP_HAVE_SANDBOX
+#include "grader/submission.h"
+#endif
+
+namespace dgp::grader {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+constexpr std::size_t kShownOutputLines = 5;
+
+struct Setup {
+  fs::path runner;
+  fs::path work;
+  bool from_files = false;
+  fs::path expected_dir;
+  std::string track;
+};
+
+double since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// The last few lines the runner printed: a hint for the student, never a verdict.
+std::string output_tail(const std::string& output) {
+  std::vector<std::string> lines;
+  std::istringstream in(output);
+  for (std::string line; std::getline(in, line);) lines.push_back(line.substr(0, 300));
+  if (lines.empty()) return "";
+  std::string tail = "\nyour runner's last output lines:";
+  for (std::size_t k = lines.size() > kShownOutputLines ? lines.size() - kShownOutputLines : 0;
+       k < lines.size(); ++k)
+    tail += "\n  | " + lines[k];
+  return tail;
+}
+
+// Launches the runner on a prepared folder and judges what it left there.
+Verdict run_and_judge(const TestCase& test, const Setup& setup, const fs::path& folder,
+                      const Mesh& input, const Expected& expected) {
+  const Launch launch = launch_runner(setup.runner, folder, test.timeout_seconds);
+  if (!launch.exited_cleanly) {
+    return {false, launch.describe, "the runner " + launch.describe + output_tail(launch.output)};
+  }
+  RunResult run;
+  Mesh yours;
+  try {
+    run = read_result(folder / "result.json", expected.operations.size() + 1);
+    yours = read_raw_dump(folder / run.mesh);
+  } catch (const IOError& error) {
+    return {false, "garbled result",
+            std::string("the runner's result cannot be read: ") + error.what()};
+  }
+  return judge_local_ops(test, input, expected, run, yours);
+}
+
+// A local-operations test: expected results (computed or from files), task, run, judge.
+Verdict run_and_judge_ops(const TestCase& test, const Setup& setup, const fs::path& folder,
+                          const Mesh& input) {
+  const Expected expected = setup.from_files ? load_expected(test, input, setup.expected_dir)
+                                             : compute_expected(test, input);
+  write_task(make_task(test, input, expected.operations, setup.track), folder / "task.json");
+  return run_and_judge(test, setup, folder, input, expected);
+}
+
+// A6: the test's queries, answered by the runner and judged against the framework's queries.
+Verdict run_and_judge_queries(const TestCase& test, const Setup& setup, const fs::path& folder,
+                              const Mesh& input) {
+  Task task = make_task(test, input, {}, setup.track);
+  task.queries = test.make_queries(input, test.seed);
+  write_task(task, folder / "task.json");
+  const Launch launch = launch_runner(setup.runner, folder, test.timeout_seconds);
+  if (!launch.exited_cleanly) {
+    return {false, launch.describe, "the runner " + launch.describe + output_tail(launch.output)};
+  }
+  RunResult run;
+  try {
+    run = read_result(folder / "result.json", task.queries.size() + 1);
+  } catch (const IOError& error) {
+    return {false, "garbled result",
+            std::string("the runner's result cannot be read: ") + error.what()};
+  }
+  return judge_queries(test, input, task.queries, run);
+}
+
+TestResult grade_one(const TestCase& test, const Setup& setup, const fs::path& folder) {
+  const auto start = Clock::now();
+  TestResult result{
+      test.id, test.assignment, test.title, test.visibility, 0, test.points, false, "", "", 0};
+  fs::create_directories(folder);
+  write_mesh(make_input(test), (folder / "input.obj").string());
+  const Mesh input = read_mesh((folder / "input.obj").string()).mesh;  // what the runner reads
+  const Verdict verdict = test.make_queries ? run_and_judge_queries(test, setup, folder, input)
+                                            : run_and_judge_ops(test, setup, folder, input);
+  result.passed = verdict.passed;
+  result.score = verdict.passed ? test.points : 0;
+  result.reason = verdict.passed ? "passed" : verdict.reason;
+  if (!verdict.passed) {
+    result.output =
+        verdict.details + "\nseed " + std::to_string(test.seed) + "\nreplay: dgp replay " + test.id;
+  }
+  result.seconds = since(start);
+  return result;
+}
+
+fs::path make_work_dir(const GradeOptions& options, bool& is_temporary) {
+  is_temporary = options.work_dir.empty();
+  if (!is_temporary) {
+    std::error_code error;
+    fs::create_directories(options.work_dir, error);
+    if (error || !fs::is_directory(options.work_dir))
+      throw IOError(options.work_dir.string(), "", "cannot create the work folder");
+    return fs::absolute(options.work_dir);
+  }
+  std::string pattern = (fs::temp_directory_path() / "dgp-grade-XXXXXX").string();
+  if (!mkdtemp(pattern.data())) throw IOError(pattern, "", "cannot create a temporary work folder");
+  return pattern;
+}
+
+// Grades `tests` with a small pool of threads; results keep catalog order.
+void grade_all(const std::vector<TestCase>& tests, const Setup& setup, const GradeOptions& options,
+               GradeReport& report) {
+  report.tests.resize(tests.size());
+  std::atomic<std::size_t> next{0};
+  std::size_t done = 0;
+  std::mutex mutex;
+  std::exception_ptr failure;
+  auto work = [&] {
+    for (std::size_t i; (i = next++) < tests.size();) {
+      try {
+        TestResult result = grade_one(tests[i], setup, setup.work / tests[i].id);
+        const std::lock_guard lock(mutex);
+        report.tests[i] = std::move(result);
+        if (options.on_test) options.on_test(report.tests[i], ++done, tests.size());
+      } catch (...) {
+        const std::lock_guard lock(mutex);
+        if (!failure) failure = std::current_exception();
+        next = tests.size();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (std::size_t k = 1; k < std::max<std::size_t>(1, options.threads) && k < tests.size(); ++k)
+    pool.emplace_back(work);
+  work();
+  for (std::thread& thread : pool) thread.join();
+  if (failure) std::rethrow_exception(failure);
+}
+
+std::vector<TestCase> chosen_tests(const GradeOptions& options, bool from_files) {
+  std::vector<TestCase> tests = select_tests(options.only);
+  if (from_files)
+    std::erase_if(tests, [](const TestCase& t) { return t.visibility != Visibility::Visible; });
+  if (tests.empty()) throw InvalidInput("grade: no test matches '" + options.only + "'");
+  return tests;
+}
+
+// A report whose submission failed to build: every test at 0, with the build's message.
+void mark_build_failed(GradeReport& report, const std::vector<TestCase>& tests,
+                       const std::string& step, const std::string& message) {
+  report.build_failed = true;
+  report.build_output = message;
+  report.tests.push_back({"build.compiles", "build",
+                          "the submission compiles, links and passes the symbol check",
+                          Visibility::Visible, 0, 0, false, step + " failed", message, 0});
+  for (const TestCase& test : tests) {
+    report.tests.push_back({test.id, test.assignment, test.title, test.visibility, 0, test.points,
+                            false, "did not compile",
+                            "the submission did not build (" + step + "); see the build output",
+                            0});
+  }
+}
+
+}  // namespace
+
+GradeReport grade(const GradeOptions& options) {
+  const auto start = Clock::now();
+  if (options.track != "student" && options.track != "reference")
+    throw InvalidInput("grade: unknown track '" + options.track + "' (student or reference)");
+  if (options.track == "reference" && !reference_available() && !options.runner)
+    throw InvalidInput("grade: this build has no reference track");
+  Setup setup;
+  setup.track = options.track;
+  setup.from_files = options.expected_from_files || !reference_available();
+  setup.expected_dir = options.expected_dir.empty() ? default_expected_dir() : options.expected_dir;
+  const std::vector<TestCase> tests = chosen_tests(options, setup.from_files);
+  GradeReport report;
+  report.track = options.track;
+  report.submission = options.submission ? options.submission->filename().string() : "working tree";
+  if (std::string warning = launch_warning(); !warning.empty()) report.warnings.push_back(warning);
+  bool is_temporary = false;
+  setup.work = make_work_dir(options, is_temporary);
+  setup.runner = options.runner ? fs::absolute(*options.runner) : fs::path(DGP_RUNNER_PATH);
+  if (options.submission) {
+#ifdef DGP_HAVE_SANDBOX
+    const SubmissionBuild build = build_submission(*options.submission, setup.work / "submission");
+    if (!build.ok) {
+      mark_build_failed(report, tests, build.failed_step, build.message);
+      report.seconds = since(start);
+      return report;
+    }
+    setup.runner = build.runner;
+#else
+    throw InvalidInput("grade: --submission needs the sandbox, which this build lacks");
+#endif
+  }
+  grade_all(tests, setup, options, report);
+  if (is_temporary) {
+    std::error_code ignored;
+    fs::remove_all(setup.work, ignored);
+  }
+  report.seconds = since(start);
+  return report;
+}
+
+}  // namespace dgp::grader

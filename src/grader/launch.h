@@ -1,0 +1,25 @@
+#pragma once
+// Launching the untrusted runner on one task folder: in the sandbox (sandbox.h) when this
+// build has it, else a plain fork/exec with a wall-clock kill (a fallback, with a warning).
+
+#include <filesystem>
+#include <string>
+
+namespace dgp::grader {
+
+struct Launch {
+  bool exited_cleanly = false;
+  std::string describe;  // the sandbox's phrase: "killed by SIGSEGV (segmentation fault)", ...
+  std::string output;    // what the runner printed (never a verdict; shown as a hint only)
+  double seconds = 0;
+};
+
+// Runs `runner .` inside FOLDER, its only writable place. Never throws for anything
+// the runner does; \throw InvalidInput when the runner or folder does not exist.
+Launch launch_runner(const std::filesystem::path& runner, const std::filesystem::path& folder,
+                     double timeout_seconds);
+
+// "" or why the runner is not isolated as well as it could be (for GradeReport::warnings).
+std::string launch_warning();
+
+}  // namespace dgp::grader

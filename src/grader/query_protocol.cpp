@@ -1,0 +1,187 @@
+// A6's part of the protocol: query items in task.json, answers and the built BVH in
+// result.json. Additive: tasks and results without them read as before.
+
+#include <array>
+#include <cmath>
+#include <sstream>
+
+#include "grader/protocol_json.h"
+#include "mesh/errors.h"
+
+namespace dgp::grader {
+namespace {
+
+using nlohmann::json;
+
+constexpr std::array<const char*, 7> kKinds = {"triangle", "mesh",      "bvh",   "build_bvh",
+                                               "ray",      "bad_input", "timing"};
+constexpr std::size_t kMaxNodes = std::size_t{4} << 20;
+
+std::string format(const glm::dvec3& p) {
+  std::ostringstream out;
+  out << '(' << p.x << ", " << p.y << ", " << p.z << ')';
+  return out.str();
+}
+
+// A number the runner wrote; NaN and infinities arrive as null and read as NaN.
+double number(const json& j, const char* key) {
+  const auto it = j.find(key);
+  if (it == j.end() || it->is_null()) return std::nan("");
+  if (!it->is_number()) throw InvalidInput(std::string("'") + key + "' is not a number");
+  return it->get<double>();
+}
+
+Index index_from(const json& j) {
+  if (!j.is_number_unsigned() || j.get<std::uint64_t>() > kNoIndex)
+    throw InvalidInput("an index is not a valid index");
+  return Index(j.get<std::uint64_t>());
+}
+
+json answer_to_json(const QueryAnswer& a) {
+  json j = {{"status", to_string(a.status)},
+            {"point", to_json(a.point)},
+            {"distance", a.distance},
+            {"face", a.face},
+            {"hit", a.hit},
+            {"t", a.t},
+            {"u", a.u},
+            {"v", a.v},
+            {"ratio", a.ratio}};
+  if (a.invalid_input) j["invalid_input"] = true;
+  if (!a.message.empty()) j["message"] = a.message;
+  return j;
+}
+
+glm::dvec3 point_from(const json& j) {
+  if (!j.is_array() || j.size() != 3) throw InvalidInput("'point' is not 3 numbers");
+  glm::dvec3 p;
+  for (std::size_t k = 0; k < 3; ++k)
+    p[int(k)] = j[k].is_null() ? std::nan("") : j[k].get<double>();
+  return p;
+}
+
+QueryAnswer answer_from_json(const json& j) {
+  QueryAnswer a;
+  const std::string status = member(j, "status").get<std::string>();
+  bool known = false;
+  for (OutcomeStatus s : {OutcomeStatus::Returned, OutcomeStatus::Threw,
+                          OutcomeStatus::NotImplemented, OutcomeStatus::Stopped}) {
+    if (status == to_string(s)) a.status = s, known = true;
+  }
+  if (!known) throw InvalidInput("unknown answer status '" + status.substr(0, 40) + "'");
+  a.point = point_from(member(j, "point"));
+  a.distance = number(j, "distance");
+  a.face = index_from(member(j, "face"));
+  a.hit = member(j, "hit").get<bool>();
+  a.t = number(j, "t"), a.u = number(j, "u"), a.v = number(j, "v");
+  a.ratio = number(j, "ratio");
+  a.invalid_input = j.value("invalid_input", false);
+  if (j.contains("message")) a.message = j["message"].get<std::string>().substr(0, 4000);
+  return a;
+}
+
+ReportedBvh bvh_from_json(const json& j) {
+  ReportedBvh bvh;
+  const json& nodes = member(j, "nodes");
+  const json& faces = member(j, "faces");
+  if (!nodes.is_array() || nodes.size() > kMaxNodes || !faces.is_array() ||
+      faces.size() > kMaxNodes)
+    throw InvalidInput("'bvh' nodes or faces are not arrays of a sensible size");
+  for (const json& n : nodes) {
+    if (!n.is_array() || n.size() != 10) throw InvalidInput("a BVH node is not 10 numbers");
+    std::array<double, 6> box;
+    for (std::size_t k = 0; k < 6; ++k) box[k] = n[k].is_null() ? std::nan("") : n[k].get<double>();
+    bvh.boxes.push_back(box);
+    bvh.links.push_back({index_from(n[6]), index_from(n[7]), index_from(n[8]), index_from(n[9])});
+  }
+  for (const json& f : faces) bvh.faces.push_back(index_from(f));
+  return bvh;
+}
+
+}  // namespace
+
+const char* to_string(QueryKind kind) { return kKinds[std::size_t(kind)]; }
+
+std::string describe(const QueryItem& item) {
+  const std::string triangle = format(item.a) + ", " + format(item.b) + ", " + format(item.c);
+  switch (item.kind) {
+    case QueryKind::Triangle:
+      return "the closest point to " + format(item.p) + " on triangle " + triangle;
+    case QueryKind::Mesh: return "closest_point_on_mesh at " + format(item.p);
+    case QueryKind::Bvh: return "closest_point_bvh at " + format(item.p);
+    case QueryKind::BuildBvh: return "build_bvh on the input mesh";
+    case QueryKind::Ray:
+      return "the ray from " + format(item.p) + " along " + format(item.d) + " and triangle " +
+             triangle;
+    case QueryKind::BadInput: return "closest_point_on_triangle with a NaN coordinate";
+    case QueryKind::Timing: return std::to_string(item.count) + " naive and BVH queries, timed";
+  }
+  return "?";
+}
+
+json queries_to_json(const std::vector<QueryItem>& items) {
+  json list = json::array();
+  for (const QueryItem& q : items) {
+    list.push_back({{"kind", to_string(q.kind)},
+                    {"p", to_json(q.p)},
+                    {"d", to_json(q.d)},
+                    {"a", to_json(q.a)},
+                    {"b", to_json(q.b)},
+                    {"c", to_json(q.c)},
+                    {"count", q.count}});
+  }
+  return list;
+}
+
+std::vector<QueryItem> queries_from_json(const json& j) {
+  if (!j.is_array()) throw InvalidInput("'queries' is not an array");
+  std::vector<QueryItem> items;
+  for (const json& q : j) {
+    QueryItem item;
+    const std::string kind = member(q, "kind").get<std::string>();
+    bool known = false;
+    for (std::size_t k = 0; k < kKinds.size(); ++k) {
+      if (kind == kKinds[k]) item.kind = QueryKind(k), known = true;
+    }
+    if (!known) throw InvalidInput("unknown query kind '" + kind.substr(0, 40) + "'");
+    item.p = position_from_json(member(q, "p"), "p");
+    item.d = position_from_json(member(q, "d"), "d");
+    item.a = position_from_json(member(q, "a"), "a");
+    item.b = position_from_json(member(q, "b"), "b");
+    item.c = position_from_json(member(q, "c"), "c");
+    item.count = member(q, "count").get<std::size_t>();
+    if (item.count > 100000) throw InvalidInput("a timing count over 100000");
+    items.push_back(item);
+  }
+  return items;
+}
+
+void answers_to_json(const RunResult& result, json& j) {
+  if (!result.answers.empty()) {
+    json answers = json::array();
+    for (const QueryAnswer& a : result.answers) answers.push_back(answer_to_json(a));
+    j["answers"] = answers;
+  }
+  if (result.bvh) {
+    json nodes = json::array();
+    for (std::size_t k = 0; k < result.bvh->boxes.size(); ++k) {
+      json node = json::array();
+      for (double x : result.bvh->boxes[k]) node.push_back(x);
+      for (Index i : result.bvh->links[k]) node.push_back(i);
+      nodes.push_back(node);
+    }
+    j["bvh"] = {{"nodes", nodes}, {"faces", result.bvh->faces}};
+  }
+}
+
+void answers_from_json(const json& j, std::size_t max_answers, RunResult& result) {
+  if (j.contains("answers")) {
+    const json& answers = j["answers"];
+    if (!answers.is_array() || answers.size() > max_answers)
+      throw InvalidInput("'answers' is not an array of at most " + std::to_string(max_answers));
+    for (const json& a : answers) result.answers.push_back(answer_from_json(a));
+  }
+  if (j.contains("bvh")) result.bvh = bvh_from_json(j["bvh"]);
+}
+
+}  // namespace dgp::grader

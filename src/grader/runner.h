@@ -1,0 +1,30 @@
+#pragma once
+// The untrusted runner's logic (DESIGN.md "Grader"): it reads one test's task, runs the
+// track's functions on the input, and reports what happened. It holds no expected output
+// and no verdict: the judge (grade.h) decides. The judge also calls execute_task() with
+// the reference track to compute expected results, so both sides run the same driver.
+
+#include <filesystem>
+
+#include "grader/protocol.h"
+#include "mesh/mesh.h"
+
+namespace dgp::grader {
+
+// Runs task.operations in order on `mesh`: each through Ops (flip, split, collapse,
+// triangulate; checked when task.checked) or directly from the track's table (the extra
+// operations, checked here the same way), with the local operations of
+// task.local_ops_track (or task.track). Stops after the first operation that threw, is not
+// implemented, broke an invariant, or whose edge cannot be found. Never throws for what
+// the track's functions do [O(operations * V)].
+RunResult execute_task(const Task& task, Mesh& mesh);
+
+// Reads FOLDER/task.json and its input mesh, runs execute_task, writes the raw dump and
+// then FOLDER/result.json (last, so a crash leaves no result). Returns 0 when the result
+// was written, 2 when the task or its input could not be read.
+int run_task_folder(const std::filesystem::path& folder);
+
+// `dgp-runner TASK_FOLDER`: run_task_folder, with usage errors on stderr (exit 2).
+int runner_main(int argc, char** argv);
+
+}  // namespace dgp::grader

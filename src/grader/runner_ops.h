@@ -1,0 +1,39 @@
+#pragma once
+// The runner's single operation: finding the addressed edge or face by position, calling
+// the track's function, and turning whatever happens into an Outcome.
+
+#include <optional>
+
+#include "assignment/ops.h"
+#include "grader/protocol.h"
+
+namespace dgp::grader {
+
+// The live vertex nearest to p, if within `tolerance` [O(V)].
+std::optional<Index> locate_vertex(const Mesh& mesh, const glm::dvec3& p, double tolerance);
+
+// The halfedge from the vertex at `from` to the vertex at `to`, walking raw records with
+// bounds checks (the mesh may be broken); nullopt, with `why` set, when there is none.
+std::optional<Index> locate_halfedge(const Mesh& mesh, const glm::dvec3& from, const glm::dvec3& to,
+                                     double tolerance, std::string& why);
+
+// Finds the halfedge an operation addresses and, for a face operation, makes it the face's
+// halfedge (the one write the runner makes itself). nullopt, with `why` set, when the edge
+// or face is not there.
+std::optional<Index> address_operation(Mesh& mesh, const OperationSpec& op, double tolerance,
+                                       std::string& why);
+
+// Positions identifying element (kind, index): a vertex's, an edge's endpoints, a face's
+// corners (at most 1000); empty when the index is out of range or erased.
+std::vector<glm::dvec3> element_positions(const Mesh& mesh, ElementKind kind, Index index);
+
+// Runs one operation; `number` (from 1) names it in messages. Never throws.
+Outcome run_operation(Ops& ops, const Track& track, Mesh& mesh, const OperationSpec& op,
+                      const Task& task, std::size_t number);
+
+// A6: answers task.queries with `track`'s query functions on `mesh`, one answer per item,
+// stopping after an answer that is not implemented or threw unexpectedly; a BuildBvh or
+// Bvh item reports the BVH built. Never throws [O(items * F)].
+void run_queries(const Task& task, const Track& track, const Mesh& mesh, RunResult& result);
+
+}  // namespace dgp::grader

@@ -1,0 +1,58 @@
+#pragma once
+// Private pieces of the submission intake (submission*.cpp, symbols.cpp).
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "grader/sandbox.h"
+#include "grader/submission.h"
+
+namespace dgp::grader::detail {
+
+// The recipe CMake wrote into the build dir (sandbox.cmake: submission_config.json).
+struct SubmissionConfig {
+  std::filesystem::path source_dir;
+  std::filesystem::path compiler;  // resolved to the real file
+  std::filesystem::path nm;
+  std::vector<std::string> manifest;         // "student/local_ops.cpp"
+  std::vector<std::string> compile_args;     // flags, -D, -I, options (no -Werror)
+  std::vector<std::string> include_dirs;     // read-only in the sandbox
+  std::vector<std::string> student_objects;  // this build's stubs and track_side.o
+  std::vector<std::string> main_objects;
+  std::vector<std::string> link_flags;
+  std::vector<std::string> link_inputs;  // after the student's objects, in order
+};
+
+// Loaded once. \throw Error when the build has no recipe (the grader was not configured).
+const SubmissionConfig& submission_config();
+
+constexpr std::size_t kMaxSubmittedFile = std::size_t{1} << 20;
+
+// Copies the manifest files of `submission` (folder or zip) into `build_dir` (same
+// relative paths) and fills taken/ignored/missing_files. Returns "" or why the intake
+// failed (then failed_step is "intake").
+std::string take_files(const std::filesystem::path& submission,
+                       const std::filesystem::path& work_dir,
+                       const std::filesystem::path& build_dir,
+                       const std::vector<std::string>& manifest, SubmissionBuild& build);
+
+// The three sandboxed steps, run in build_dir; each returns "" or what went wrong.
+// compile_file: build_dir/name -> name.o, or the compiler's first errors.
+std::string compile_file(const SubmissionConfig& config, const std::filesystem::path& build_dir,
+                         const std::string& name);
+// check_object: `nm -C name.o` through check_symbols().
+std::string check_object(const SubmissionConfig& config, const std::filesystem::path& build_dir,
+                         const std::string& name);
+// link_runner: build_dir/dgp-runner, or the linker's first errors.
+std::string link_runner(const SubmissionConfig& config, const std::filesystem::path& build_dir,
+                        const SubmissionBuild& build);
+
+// The verdict of the symbol check on one student object, from `nm -C` output: "" when
+// clean, else one line per offence naming `file`. [O(output)]
+std::string check_symbols(const std::string& nm_output, const std::string& file);
+
+// The first `lines` lines of `text`.
+std::string first_lines(const std::string& text, std::size_t lines);
+
+}  // namespace dgp::grader::detail

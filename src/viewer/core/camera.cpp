@@ -1,0 +1,60 @@
+#include "viewer/core/camera.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/mat4x4.hpp>
+
+namespace dgp::viewer {
+namespace {
+constexpr double kMaxPitch = 1.55;  // just short of the pole, so lookAt's up stays valid
+}
+
+glm::dvec3 Camera::eye() const {
+  const glm::dvec3 back(std::cos(pitch) * std::sin(yaw), std::sin(pitch),
+                        std::cos(pitch) * std::cos(yaw));
+  return target + distance * back;
+}
+
+glm::dmat4 Camera::view() const { return glm::lookAt(eye(), target, glm::dvec3(0.0, 1.0, 0.0)); }
+
+glm::dmat4 Camera::projection(double aspect) const {
+  return glm::perspective(fov_y, std::max(aspect, 1e-6), distance * 0.01, distance * 100.0);
+}
+
+void Camera::fit(const BoundingBox& box) {
+  target = 0.5 * (box.min + box.max);
+  const double radius = std::max(0.5 * glm::length(box.max - box.min), 1e-9);
+  distance = radius / std::sin(0.5 * fov_y);
+}
+
+void Camera::orbit(double dx, double dy) {
+  yaw -= dx * 0.01;
+  pitch = std::clamp(pitch + dy * 0.01, -kMaxPitch, kMaxPitch);
+}
+
+void Camera::pan(double dx, double dy, double height) {
+  // One pixel moves the target by the size of a pixel at the target's depth.
+  const double pixel = 2.0 * distance * std::tan(0.5 * fov_y) / std::max(height, 1.0);
+  const glm::dmat4 v = view();
+  const glm::dvec3 right(v[0][0], v[1][0], v[2][0]);
+  const glm::dvec3 up(v[0][1], v[1][1], v[2][1]);
+  target += pixel * (-dx * right + dy * up);
+}
+
+void Camera::zoom(double steps) { distance *= std::pow(0.9, steps); }
+
+Ray Camera::ray(double x, double y, double width, double height) const {
+  const double nx = 2.0 * x / std::max(width, 1.0) - 1.0;
+  const double ny = 1.0 - 2.0 * y / std::max(height, 1.0);
+  const glm::dmat4 inverse = glm::inverse(projection(width / std::max(height, 1.0)) * view());
+  glm::dvec4 near = inverse * glm::dvec4(nx, ny, -1.0, 1.0);
+  glm::dvec4 far = inverse * glm::dvec4(nx, ny, 1.0, 1.0);
+  near /= near.w;
+  far /= far.w;
+  return {glm::dvec3(near), glm::normalize(glm::dvec3(far - near))};
+}
+
+}  // namespace dgp::viewer

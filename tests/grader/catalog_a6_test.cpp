@@ -1,0 +1,185 @@
+// A6 in the grader: the catalog's A6 entries, the query protocol round trip, grade() on the
+// reference (full marks) and the stubs (0, "not implemented"), and one deliberately wrong
+// answer caught by each kind of query judge.
+
+#include <filesystem>
+#include <limits>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+
+#include "grader/catalog.h"
+#include "grader/expected.h"
+#include "grader/grade.h"
+#include "grader/judge.h"
+#include "grader/runner.h"
+
+namespace dgp::grader {
+namespace {
+
+namespace fs = std::filesystem;
+
+TestCase test_named(const std::string& id) {
+  const std::vector<TestCase> tests = select_tests(id);
+  REQUIRE(tests.size() == 1);
+  return tests.front();
+}
+
+// The reference's answers to `test`'s queries, as its runner would report them.
+struct Answered {
+  TestCase test;
+  Mesh input;
+  std::vector<QueryItem> items;
+  RunResult result;
+};
+
+Answered answered(const std::string& id) {
+  Answered a{test_named(id), {}, {}, {}};
+  a.input = make_input(a.test);
+  a.items = a.test.make_queries(a.input, a.test.seed);
+  Task task = make_task(a.test, a.input, {}, "reference");
+  task.queries = a.items;
+  Mesh mesh = a.input;
+  a.result = execute_task(task, mesh);
+  REQUIRE(a.result.answers.size() == a.items.size());
+  return a;
+}
+
+Verdict judged(const Answered& a) { return judge_queries(a.test, a.input, a.items, a.result); }
+
+// The first item of `kind` for which `pick` holds.
+std::size_t first_item(const Answered& a, QueryKind kind,
+                       const std::function<bool(const QueryAnswer&)>& pick = {}) {
+  for (std::size_t k = 0; k < a.items.size(); ++k) {
+    if (a.items[k].kind == kind && (!pick || pick(a.result.answers[k]))) return k;
+  }
+  FAIL("no query of kind " << to_string(kind));
+  return 0;
+}
+
+}  // namespace
+
+TEST_CASE("A6 catalog: ids, points and visibility", "[grader][A6]") {
+  const std::vector<TestCase> a6 = select_tests("A6.*");
+  double visible = 0, total = 0;
+  for (const TestCase& test : a6) {
+    INFO(test.id);
+    CHECK(test.assignment == "A6");
+    CHECK(static_cast<bool>(test.make_queries));
+    total += test.points;
+    if (test.visibility == Visibility::Visible) visible += test.points;
+  }
+  for (const char* id : {"A6.triangle.random", "A6.triangle.degenerate", "A6.triangle.on_features",
+                         "A6.mesh.naive", "A6.bvh.structure", "A6.bvh.same_answers",
+                         "A6.bvh.timing_ratio", "A6.ray.random", "A6.ray.degenerate"})
+    CHECK(select_tests(id).size() == 1);
+  CHECK(visible == 40);
+  CHECK(total == (has_hidden_tests() ? 50 : 40));
+}
+
+TEST_CASE("A6 protocol: queries, answers and the BVH survive the files", "[grader][A6]") {
+  const fs::path dir = fs::temp_directory_path() / ("dgp-a6-test-" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const Answered a = answered("A6.bvh.structure");
+  Task task = make_task(a.test, a.input, {}, "student");
+  task.queries = answered("A6.ray.random").items;
+  write_task(task, dir / "task.json");
+  CHECK(read_task(dir / "task.json") == task);
+  write_result(a.result, dir / "result.json");
+  const RunResult back = read_result(dir / "result.json", a.items.size() + 1);
+  REQUIRE(back.bvh);
+  CHECK(back.bvh->boxes.size() == a.result.bvh->boxes.size());
+  CHECK(back == a.result);
+  CHECK_THROWS_AS(read_result(dir / "result.json", 0), IOError);  // more answers than asked
+  fs::remove_all(dir);
+}
+
+TEST_CASE("A6 grade: the reference scores full marks, the stubs 0", "[grader][A6][grade]") {
+  GradeOptions options;
+  options.only = "A6.*";
+  options.track = "reference";
+  const GradeReport reference = grade(options);
+  REQUIRE(reference.tests.size() == select_tests("A6.*").size());
+  for (const TestResult& test : reference.tests) {
+    INFO(test.id << ": " << test.reason << "\n" << test.output);
+    CHECK(test.passed);
+  }
+  CHECK(reference.score() == Approx(reference.max_score()));
+  options.track = "student";
+  const GradeReport stubs = grade(options);
+  for (const TestResult& test : stubs.tests) {
+    INFO(test.id << ": " << test.output);
+    CHECK(test.reason == "not implemented");
+    CHECK(test.score == 0);
+  }
+}
+
+TEST_CASE("A6 judge: one wrong answer is caught by each kind", "[grader][A6][judge]") {
+  SECTION("closest point on a triangle: a distance off by 1e-6") {
+    Answered a = answered("A6.triangle.random");
+    REQUIRE(judged(a).passed);
+    a.result.answers[7].distance += 1e-6;
+    const Verdict verdict = judged(a);
+    CHECK_FALSE(verdict.passed);
+    CHECK(verdict.reason == "wrong closest point");
+    CHECK(verdict.details.find("query #8") != std::string::npos);
+  }
+  SECTION("closest point on the mesh: the right distance on the wrong face") {
+    Answered a = answered("A6.mesh.naive");
+    REQUIRE(judged(a).passed);
+    const std::size_t k = first_item(a, QueryKind::Mesh);
+    QueryAnswer& answer = a.result.answers[k];
+    answer.face = (answer.face + a.input.n_faces() / 2) % Index(a.input.n_faces());
+    CHECK(judged(a).reason == "wrong closest point");
+  }
+  SECTION("BVH answers: a point moved along the query direction") {
+    Answered a = answered("A6.bvh.same_answers");
+    REQUIRE(judged(a).passed);
+    QueryAnswer& answer = a.result.answers[a.items.size() - 3];  // a random point off the mesh
+    answer.distance *= 1.01;
+    CHECK(judged(a).reason == "wrong closest point");
+  }
+  SECTION("BVH structure: a face missing from the leaves, a box too small") {
+    Answered a = answered("A6.bvh.structure");
+    REQUIRE(judged(a).passed);
+    Answered shrunk = a;
+    shrunk.result.bvh->boxes[0][3] -= 1e-3;  // the root's box no longer holds everything
+    CHECK(judged(shrunk).reason == "invalid BVH");
+    std::vector<Index>& faces = a.result.bvh->faces;
+    faces[1] = faces[0];  // face 0 twice, another face never
+    const Verdict verdict = judged(a);
+    CHECK(verdict.reason == "invalid BVH");
+    CHECK(verdict.details.find("times in the leaves") != std::string::npos);
+  }
+  SECTION("rays: a clear hit reported as a miss") {
+    Answered a = answered("A6.ray.random");
+    REQUIRE(judged(a).passed);
+    const std::size_t k = first_item(a, QueryKind::Ray, [](const QueryAnswer& answer) {
+      return answer.hit && answer.u > 0.1 && answer.v > 0.1 && answer.u + answer.v < 0.9;
+    });
+    a.result.answers[k].hit = false;
+    CHECK(judged(a).reason == "wrong hit");
+  }
+  SECTION("bad input: returning instead of throwing InvalidInput") {
+    Answered a = answered("A6.triangle.bad_input");
+    REQUIRE(judged(a).passed);
+    a.result.answers[0] = QueryAnswer{};
+    CHECK(judged(a).reason == "accepted bad input");
+  }
+  SECTION("timing: a BVH only twice as fast as the naive query") {
+    Answered a = answered("A6.bvh.timing_ratio");
+    INFO("measured ratio " << a.result.answers[0].ratio);
+    REQUIRE(judged(a).passed);
+    a.result.answers[0].ratio = 2;
+    CHECK(judged(a).reason == "too slow");
+    a.result.answers[0].ratio = std::numeric_limits<double>::quiet_NaN();
+    CHECK(judged(a).reason == "too slow");
+  }
+  SECTION("a runner that answered fewer queries than asked") {
+    Answered a = answered("A6.ray.degenerate");
+    a.result.answers.pop_back();
+    CHECK(judged(a).reason == "incomplete result");
+  }
+}
+
+}  // namespace dgp::grader

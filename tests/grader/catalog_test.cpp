@@ -1,0 +1,109 @@
+// The catalog of graded tests: ids, coverage of every A1 operation (easy, boundary,
+// refusal and random cases), points per assignment, visibility, and inputs that build.
+
+#include "grader/catalog.h"
+
+#include <map>
+#include <regex>
+#include <set>
+
+#include <catch2/catch.hpp>
+
+#include "grader/expected.h"
+#include "mesh/validate.h"
+
+namespace dgp::grader {
+
+TEST_CASE("catalog ids are unique, well formed and name their assignment", "[grader][catalog]") {
+  const std::vector<TestCase> tests = catalog();
+  REQUIRE(tests.size() >= 30);
+  std::set<std::string> ids;
+  const std::regex form(R"([A-Z][0-9]+x?\.[a-z_]+\.[a-z0-9_]+)");
+  for (const TestCase& test : tests) {
+    INFO(test.id);
+    CHECK(ids.insert(test.id).second);
+    CHECK(std::regex_match(test.id, form));
+    CHECK(test.id.rfind(test.assignment + ".", 0) == 0);
+    CHECK(test.points > 0);
+    CHECK(test.timeout_seconds > 0);
+    CHECK(test.timeout_seconds <= 30);
+    CHECK_FALSE(test.title.empty());
+    CHECK(bool(test.make_mesh));
+    CHECK((test.random.count > 0 || bool(test.make_operations) || bool(test.make_queries)));
+  }
+}
+
+TEST_CASE("every A1 operation has easy, boundary, refusal and random tests", "[grader][catalog]") {
+  std::map<OpKind, std::set<TestKind>> kinds;
+  for (const TestCase& test : catalog()) {
+    if (!test.make_queries) kinds[test.op].insert(test.kind);  // A6 query tests have no op
+  }
+  using K = TestKind;
+  const std::set<K> all = {K::Easy, K::Boundary, K::Refusal, K::Random};
+  CHECK(kinds[OpKind::Flip] == all);
+  CHECK(kinds[OpKind::Collapse] == all);
+  CHECK(kinds[OpKind::Triangulate] == all);
+  // split_edge refuses nothing on a valid mesh (its contract), so it has no refusal case.
+  CHECK(kinds[OpKind::Split] == std::set<K>{K::Easy, K::Boundary, K::Random});
+  for (OpKind op : {OpKind::CollapseFace, OpKind::Dissolve, OpKind::Extrude}) {
+    INFO(to_string(op));
+    CHECK(kinds[op].count(K::Easy) == 1);
+    CHECK((kinds[op].count(K::Refusal) + kinds[op].count(K::Boundary)) >= 1);
+    if (has_hidden_tests() || op == OpKind::Dissolve) CHECK(kinds[op].count(K::Random) == 1);
+  }
+}
+
+TEST_CASE("points per assignment: A1 is 100, its extra credit A1x 15, A6 50", "[grader][catalog]") {
+  const std::vector<AssignmentPoints> totals = points_per_assignment(catalog());
+  REQUIRE(totals.size() == 3);
+  CHECK(totals[2].assignment == "A6");
+  CHECK(totals[2].points == Approx(has_hidden_tests() ? 50 : 40));
+  CHECK(totals[0].assignment == "A1");
+  CHECK_FALSE(totals[0].extra_credit);
+  CHECK(totals[1].assignment == "A1x");
+  CHECK(totals[1].extra_credit);
+  if (has_hidden_tests()) {
+    CHECK(totals[0].points == Approx(100));
+    CHECK(totals[1].points == Approx(15));
+  }
+}
+
+TEST_CASE("visibility: mostly visible, some hidden, some after the due date", "[grader][catalog]") {
+  std::map<Visibility, int> count;
+  for (const TestCase& test : catalog()) ++count[test.visibility];
+  CHECK(count[Visibility::Visible] >
+        2 * (count[Visibility::Hidden] + count[Visibility::AfterDueDate]));
+  if (has_hidden_tests()) {
+    CHECK(count[Visibility::Hidden] >= 3);
+    CHECK(count[Visibility::AfterDueDate] >= 1);
+  } else {
+    CHECK(count[Visibility::Hidden] + count[Visibility::AfterDueDate] == 0);
+  }
+}
+
+TEST_CASE("every test's input is a valid mesh and its fixed operation is addressable",
+          "[grader][catalog]") {
+  for (const TestCase& test : catalog()) {
+    INFO(test.id << " seed " << test.seed);
+    const Mesh input = make_input(test);
+    CHECK(validate(input).ok());
+    if (test.make_queries)
+      CHECK_FALSE(test.make_queries(input, test.seed).empty());
+    else if (test.random.count == 0)
+      CHECK(test.make_operations(input, test.seed).size() == 1);
+  }
+}
+
+TEST_CASE("glob patterns select tests by id", "[grader][catalog]") {
+  CHECK(glob_match("A1.flip.*", "A1.flip.interior"));
+  CHECK_FALSE(glob_match("A1.flip.*", "A1.split.interior"));
+  CHECK(glob_match("*", ""));
+  CHECK(glob_match("A?.*.random_*", "A1.split.random_disk"));
+  CHECK_FALSE(glob_match("A1", "A1x"));
+  CHECK(glob_match("*a*a*a*a*b", std::string(40, 'a') + "b"));
+  CHECK_FALSE(glob_match("*a*a*a*a*b", std::string(40, 'a')));
+  for (const TestCase& test : select_tests("A1x.*")) CHECK(test.assignment == "A1x");
+  CHECK(select_tests("no.such.*").empty());
+}
+
+}  // namespace dgp::grader

@@ -1,0 +1,33 @@
+# Sandbox and submission-intake tests (src/grader/sandbox.cmake). The hostile programs are
+# small helpers launched through run_sandboxed(); they are built without the sanitizers so
+# that each misbehaves the same way in every build.
+set(dgp_hostile_programs crash spin forkbomb bigalloc flood escape)
+set(dgp_hostile_targets "")
+foreach(program IN LISTS dgp_hostile_programs)
+  add_executable(dgp_hostile_${program} ${CMAKE_CURRENT_SOURCE_DIR}/hostile/${program}.cpp)
+  target_compile_options(dgp_hostile_${program} PRIVATE -Wall -Wextra -Wpedantic
+                         $<$<BOOL:${DGP_WERROR}>:-Werror>)
+  list(APPEND dgp_hostile_targets dgp_hostile_${program})
+endforeach()
+
+dgp_add_test(sandbox_test ${CMAKE_CURRENT_SOURCE_DIR}/sandbox_test.cpp
+             ${CMAKE_CURRENT_SOURCE_DIR}/sandbox_hostile_test.cpp)
+target_link_libraries(sandbox_test PRIVATE dgp_grader_sandbox)
+target_compile_definitions(sandbox_test PRIVATE
+  DGP_HOSTILE_DIR="$<TARGET_FILE_DIR:dgp_hostile_crash>")
+add_dependencies(sandbox_test ${dgp_hostile_targets})
+
+dgp_add_test(intake_test ${CMAKE_CURRENT_SOURCE_DIR}/intake_test.cpp)
+target_link_libraries(intake_test PRIVATE dgp_grader_sandbox)
+target_compile_definitions(intake_test PRIVATE
+  DGP_HOSTILE_DIR="$<TARGET_FILE_DIR:dgp_hostile_crash>")
+# The submission runner links what dgp-runner links: build it first.
+if(TARGET dgp-runner)
+  add_dependencies(intake_test dgp-runner)
+endif()
+foreach(method unshare rlimits)
+  add_test(NAME "sandbox_test: DGP_SANDBOX=${method} picks the weaker method"
+           COMMAND sandbox_test "[sandbox_env]")
+  set_tests_properties("sandbox_test: DGP_SANDBOX=${method} picks the weaker method"
+                       PROPERTIES ENVIRONMENT "DGP_SANDBOX=${method}")
+endforeach()

@@ -1,0 +1,195 @@
+// dgp-view's headless scripts under a real GL context: each test writes a script, runs
+// dgp-view on it (under `xvfb-run -a` when there is no DISPLAY, so CI needs only the
+// packages) and checks the screenshots' pixels.
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <stb_image.h>
+
+#include <catch2/catch.hpp>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Image {
+  int width = 0, height = 0;
+  std::vector<unsigned char> rgba;
+  bool is(int x, int y, unsigned char r, unsigned char g, unsigned char b) const {
+    const unsigned char* p = &rgba[(std::size_t(y) * width + x) * 4];
+    return p[0] == r && p[1] == g && p[2] == b;
+  }
+  std::size_t count(unsigned char r, unsigned char g, unsigned char b) const {
+    std::size_t n = 0;
+    for (int y = 0; y < height; ++y) {
+      for (int x = 0; x < width; ++x) n += is(x, y, r, g, b);
+    }
+    return n;
+  }
+};
+
+Image load(const fs::path& path) {
+  Image image;
+  int channels = 0;
+  unsigned char* data = stbi_load(path.string().c_str(), &image.width, &image.height, &channels, 4);
+  REQUIRE(data);
+  image.rgba.assign(data, data + std::size_t(image.width) * image.height * 4);
+  stbi_image_free(data);
+  return image;
+}
+
+// Runs dgp-view on the script in a fresh directory; returns the exit status.
+int run_view(const std::string& name, const std::string& script, fs::path& dir) {
+  dir = fs::temp_directory_path() / ("dgp_viewer_pixels_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "script.txt") << script;
+  const char* display = std::getenv("DISPLAY");
+  // Under ASan, the X and GL libraries' allocations kept until exit are not ours.
+  const std::string lsan = std::string("LSAN_OPTIONS=suppressions=") + DGP_SOURCE_DIR +
+                           "/tests/viewer/lsan.supp:print_suppressions=0 ";
+  const std::string prefix =
+      lsan + (display && *display ? "" : "xvfb-run -a -s '-screen 0 1280x800x24' ");
+  const std::string command = prefix + "'" + DGP_VIEW + "' --script '" +
+                              (dir / "script.txt").string() + "' --screenshot-dir '" +
+                              dir.string() + "' > '" + (dir / "log.txt").string() + "' 2>&1";
+  const int status = std::system(command.c_str());
+  std::ifstream log(dir / "log.txt");
+  INFO(std::string(std::istreambuf_iterator<char>(log), {}));
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+constexpr unsigned char kMagenta[] = {255, 0, 255};  // colors::kFocus
+constexpr unsigned char kOrange[] = {255, 150, 0};   // colors::kSelection
+
+// 640 x 480, a 10 x 10 grid seen from above: it fills the middle of the image.
+const std::string kGrid = "size 640 480\nprimitive grid 10 10\ncamera 0 0\n";
+
+}  // namespace
+
+TEST_CASE("pixels: the mesh covers the expected region", "[viewer]") {
+  fs::path dir;
+  REQUIRE(run_view("region", kGrid + "screenshot grid.png\n", dir) == 0);
+  const Image image = load(dir / "grid.png");
+  REQUIRE(image.width == 640);
+  REQUIRE(image.height == 480);
+  int x0 = image.width, x1 = -1, y0 = image.height, y1 = -1;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      if (image.is(x, y, 255, 255, 255)) continue;
+      x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+    }
+  }
+  // Fitted: the unit square spans 0.5 / tan(22.5 deg) / (sqrt(2) / 2 / sin(22.5 deg)) of the
+  // height, about 65% (312 pixels), centred; 4 pixels of tolerance for the boundary lines.
+  INFO("covered x " << x0 << ".." << x1 << ", y " << y0 << ".." << y1);
+  CHECK(std::abs((x0 + x1) / 2 - 320) <= 4);
+  CHECK(std::abs((y0 + y1) / 2 - 240) <= 4);
+  CHECK(std::abs((y1 - y0) - 312) <= 6);
+  CHECK(std::abs((x1 - x0) - 312) <= 6);
+  CHECK(image.count(kMagenta[0], kMagenta[1], kMagenta[2]) == 0);  // nothing to highlight yet
+}
+
+TEST_CASE("pixels: stepping highlights the focus, steps differ, undo is identical", "[viewer]") {
+  fs::path dir;
+  REQUIRE(run_view("stepping",
+                   kGrid + "run random_local_operations count=100 seed=3 track=reference\n"
+                           "wait\nexpect_status finished\n"
+                           "seek 4\nscreenshot step4.png\n"
+                           "seek 5\nexpect_label random\nscreenshot step5.png\n"
+                           "undo\nexpect_cursor 4\nscreenshot undo.png\n"
+                           "select f 20\nscreenshot selected.png\n",
+                   dir) == 0);
+  const Image a = load(dir / "step4.png"), b = load(dir / "step5.png"), c = load(dir / "undo.png");
+  CHECK(a.count(kMagenta[0], kMagenta[1], kMagenta[2]) > 20);
+  CHECK(b.count(kMagenta[0], kMagenta[1], kMagenta[2]) > 20);
+  CHECK(a.rgba != b.rgba);
+  CHECK(a.rgba == c.rgba);
+  const Image s = load(dir / "selected.png");
+  CHECK(s.count(kOrange[0], kOrange[1], kOrange[2]) > 100);  // a whole face in orange
+}
+
+TEST_CASE("pixels: a local operation and its undo", "[viewer]") {
+  fs::path dir;
+  REQUIRE(run_view("edit",
+                   kGrid + "screenshot before.png\n"
+                           "select e 60\nop flip track=reference\nexpect_message returned\n"
+                           "select none\nscreenshot flipped.png\n"
+                           "undo\nscreenshot undone.png\n",
+                   dir) == 0);
+  const Image before = load(dir / "before.png"), flipped = load(dir / "flipped.png"),
+              undone = load(dir / "undone.png");
+  CHECK(flipped.rgba != before.rgba);
+  CHECK(undone.rgba == before.rgba);
+}
+
+TEST_CASE("pixels: a run whose student function throws stays inspectable", "[viewer]") {
+  fs::path dir;
+  REQUIRE(run_view("throws",
+                   kGrid + "run random_local_operations track=student\nwait\n"
+                           "expect_status threw\nexpect_message not implemented\n"
+                           "end\nscreenshot threw.png\n",
+                   dir) == 0);
+  const Image image = load(dir / "threw.png");
+  CHECK(image.count(255, 255, 255) <
+        std::size_t(image.width * image.height * 0.8));  // the mesh is drawn
+}
+
+TEST_CASE("pixels: a run that never ends is stepped, then cancelled", "[viewer]") {
+  fs::path dir;
+  REQUIRE(run_view("forever",
+                   kGrid + "run never_ends track=reference\nwait 0.3\nexpect_status running\n"
+                           "seek 3\nexpect_cursor 3\nscreenshot running.png\n"
+                           "cancel\nexpect_status cancelled\n",
+                   dir) == 0);
+  CHECK(load(dir / "running.png").count(kMagenta[0], kMagenta[1], kMagenta[2]) > 0);
+}
+
+TEST_CASE("pixels: every scene opens", "[viewer]") {
+  // One dgp-view for all scenes: each opens, its run (if any) ends, and it draws a mesh.
+  std::string script;
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(fs::path(DGP_SOURCE_DIR) / "scenes")) {
+    if (entry.path().extension() != ".json") continue;
+    names.push_back(entry.path().stem().string());
+    script += "scene " + entry.path().string() + "\nsize 320 200\nwait 20\nscreenshot " +
+              names.back() + ".png\n";
+  }
+  CHECK(names.size() >= 5);
+  fs::path dir;
+  REQUIRE(run_view("scenes", script, dir) == 0);
+  for (const std::string& name : names) {
+    INFO(name);
+    const Image image = load(dir / (name + ".png"));
+    const std::size_t background = std::max(image.count(255, 255, 255), image.count(0, 0, 0));
+    CHECK(background < std::size_t(image.width * image.height) * 97 / 100);  // some mesh
+  }
+}
+
+TEST_CASE("pixels: a failed check exits 1, a bad script 2", "[viewer]") {
+  fs::path dir;
+  CHECK(run_view("check", kGrid + "expect_cursor 9\n", dir) == 1);
+  CHECK(run_view("bad", "fly away\n", dir) == 2);
+}
+
+TEST_CASE("pixels: side by side, student and reference, divergence marked", "[viewer]") {
+  fs::path dir;
+  REQUIRE(run_view("compare",
+                   kGrid + "compare random_local_operations count=40 seed=2\nwait\n"
+                           "expect_divergence 3\n"  // phase, iteration 1, then the stub throws
+                           "seek 2\nscreenshot both.png\n",
+                   dir) == 0);
+  const Image image = load(dir / "both.png");
+  // Both halves show a mesh.
+  std::size_t left = 0, right = 0;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x)
+      (x < image.width / 2 ? left : right) += !image.is(x, y, 255, 255, 255);
+  }
+  CHECK(left > 5000);
+  CHECK(right > 5000);
+}
