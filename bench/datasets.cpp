@@ -11,10 +11,10 @@
 
 namespace dgp::bench {
 
-PolygonSoup jittered_grid_soup(int n, std::uint64_t seed) {
-  PolygonSoup soup;
+std::vector<glm::dvec3> jittered_grid_positions(int n, std::uint64_t seed) {
+  std::vector<glm::dvec3> positions;
   const auto side = static_cast<std::size_t>(n) + 1;
-  soup.positions.reserve(side * side);
+  positions.reserve(side * side);
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> offset(-0.25, 0.25);
   for (int y = 0; y <= n; ++y) {
@@ -22,9 +22,16 @@ PolygonSoup jittered_grid_soup(int n, std::uint64_t seed) {
       // Boundary vertices stay put so the outline remains a square.
       const bool interior = x > 0 && y > 0 && x < n && y < n;
       const double dx = interior ? offset(rng) : 0.0, dy = interior ? offset(rng) : 0.0;
-      soup.positions.push_back({(x + dx) / n, (y + dy) / n, 0.0});
+      positions.push_back({(x + dx) / n, (y + dy) / n, 0.0});
     }
   }
+  return positions;
+}
+
+PolygonSoup jittered_grid_soup(int n, std::uint64_t seed) {
+  PolygonSoup soup;
+  const auto side = static_cast<std::size_t>(n) + 1;
+  soup.positions = jittered_grid_positions(n, seed);
   const std::size_t faces = 2 * static_cast<std::size_t>(n) * static_cast<std::size_t>(n);
   soup.corners.reserve(3 * faces);
   soup.face_begin.reserve(faces + 1);

@@ -7,6 +7,7 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
+#include "datasets.h"
 #include "mesh/errors.h"
 
 namespace dgp::bench {
@@ -14,15 +15,7 @@ namespace dgp::bench {
 PolygonSoup jittered_quad_grid_soup(int n, std::uint64_t seed) {
   PolygonSoup soup;
   const auto side = static_cast<std::size_t>(n) + 1;
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> offset(-0.25, 0.25);
-  for (int y = 0; y <= n; ++y) {
-    for (int x = 0; x <= n; ++x) {
-      const bool interior = x > 0 && y > 0 && x < n && y < n;
-      const double dx = interior ? offset(rng) : 0.0, dy = interior ? offset(rng) : 0.0;
-      soup.positions.push_back({(x + dx) / n, (y + dy) / n, 0.0});
-    }
-  }
+  soup.positions = jittered_grid_positions(n, seed);
   for (int y = 0; y < n; ++y) {
     for (int x = 0; x < n; ++x) {
       const auto a = Index(y * side + x), b = a + 1, c = Index(a + side), d = c + 1;
