@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <exception>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -52,23 +53,53 @@ std::string output_tail(const std::string& output) {
   return tail;
 }
 
-// Launches the runner on a prepared folder and judges what it left there.
+// What a correct runner can send for a test on `input` with `items` operations or queries,
+// with a wide margin: a real result is kilobytes. The raw dump takes 28 to 32 bytes per
+// element and each operation adds a few elements; a BVH node and an outcome are far
+// below their allowance. Anything larger is refused unread.
+std::size_t result_limit(const Mesh& input, std::size_t items) {
+  const std::size_t elements = input.vertex_slots() + input.edge_slots() + input.face_slots();
+  return (std::size_t{1} << 20) + 256 * elements + (std::size_t{16} << 10) * items;
+}
+
+// Launches the runner on a prepared folder and decodes the bundle it sent, or says why
+// there is nothing to judge (the runner failed, or its result is refused).
+std::optional<Verdict> receive(const TestCase& test, const Setup& setup, const fs::path& folder,
+                               const Mesh& input, std::size_t items, ResultBundle& bundle) {
+  const std::size_t limit = result_limit(input, items);
+  const Launch launch = launch_runner(setup.runner, folder, test.timeout_seconds, limit);
+  if (launch.result_too_large) {
+    return Verdict{false, "result too large",
+                   "the runner's result is larger than the " + std::to_string(limit >> 10) +
+                       " KiB a correct one can need for this test; it was not read"};
+  }
+  if (!launch.exited_cleanly) {
+    return Verdict{false, launch.describe,
+                   "the runner " + launch.describe + output_tail(launch.output)};
+  }
+  try {
+    bundle = decode_result_bundle(launch.result, items + 1);
+  } catch (const IOError& error) {
+    return Verdict{false, "garbled result",
+                   std::string("the runner's result cannot be read: ") + error.what()};
+  }
+  return std::nullopt;
+}
+
+// Launches the runner on a prepared folder and judges what it sent.
 Verdict run_and_judge(const TestCase& test, const Setup& setup, const fs::path& folder,
                       const Mesh& input, const Expected& expected) {
-  const Launch launch = launch_runner(setup.runner, folder, test.timeout_seconds);
-  if (!launch.exited_cleanly) {
-    return {false, launch.describe, "the runner " + launch.describe + output_tail(launch.output)};
-  }
-  RunResult run;
+  ResultBundle bundle;
+  if (auto failed = receive(test, setup, folder, input, expected.operations.size(), bundle))
+    return *failed;
   Mesh yours;
   try {
-    run = read_result(folder / "result.json", expected.operations.size() + 1);
-    yours = read_raw_dump(folder / run.mesh);
+    yours = raw_dump_from_bytes(bundle.raw_dump, "the runner's raw dump");
   } catch (const IOError& error) {
     return {false, "garbled result",
             std::string("the runner's result cannot be read: ") + error.what()};
   }
-  return judge_local_ops(test, input, expected, run, yours);
+  return judge_local_ops(test, input, expected, bundle.result, yours);
 }
 
 // A local-operations test: expected results (computed or from files), task, run, judge.
@@ -86,18 +117,10 @@ Verdict run_and_judge_queries(const TestCase& test, const Setup& setup, const fs
   Task task = make_task(test, input, {}, setup.track);
   task.queries = test.make_queries(input, test.seed);
   write_task(task, folder / "task.json");
-  const Launch launch = launch_runner(setup.runner, folder, test.timeout_seconds);
-  if (!launch.exited_cleanly) {
-    return {false, launch.describe, "the runner " + launch.describe + output_tail(launch.output)};
-  }
-  RunResult run;
-  try {
-    run = read_result(folder / "result.json", task.queries.size() + 1);
-  } catch (const IOError& error) {
-    return {false, "garbled result",
-            std::string("the runner's result cannot be read: ") + error.what()};
-  }
-  return judge_queries(test, input, task.queries, run);
+  ResultBundle bundle;
+  if (auto failed = receive(test, setup, folder, input, task.queries.size(), bundle))
+    return *failed;
+  return judge_queries(test, input, task.queries, bundle.result);
 }
 
 TestResult grade_one(const TestCase& test, const Setup& setup, const fs::path& folder) {
@@ -120,19 +143,37 @@ TestResult grade_one(const TestCase& test, const Setup& setup, const fs::path& f
   return result;
 }
 
-fs::path make_work_dir(const GradeOptions& options, bool& is_temporary) {
-  is_temporary = options.work_dir.empty();
-  if (!is_temporary) {
-    std::error_code error;
-    fs::create_directories(options.work_dir, error);
-    if (error || !fs::is_directory(options.work_dir))
-      throw IOError(options.work_dir.string(), "", "cannot create the work folder");
-    return fs::absolute(options.work_dir);
+// The grading's scratch folder: the one asked for, or a fresh temporary one that is removed
+// on every way out (a failed build, an exception) by the destructor.
+class WorkDir {
+ public:
+  explicit WorkDir(const GradeOptions& options) {
+    if (!options.work_dir.empty()) {
+      std::error_code error;
+      fs::create_directories(options.work_dir, error);
+      if (error || !fs::is_directory(options.work_dir))
+        throw IOError(options.work_dir.string(), "", "cannot create the work folder");
+      path_ = fs::absolute(options.work_dir);
+      return;
+    }
+    std::string pattern = (fs::temp_directory_path() / "dgp-grade-XXXXXX").string();
+    if (!mkdtemp(pattern.data()))
+      throw IOError(pattern, "", "cannot create a temporary work folder");
+    path_ = pattern;
+    temporary_ = true;
   }
-  std::string pattern = (fs::temp_directory_path() / "dgp-grade-XXXXXX").string();
-  if (!mkdtemp(pattern.data())) throw IOError(pattern, "", "cannot create a temporary work folder");
-  return pattern;
-}
+  ~WorkDir() {
+    std::error_code ignored;
+    if (temporary_) fs::remove_all(path_, ignored);
+  }
+  WorkDir(const WorkDir&) = delete;
+  WorkDir& operator=(const WorkDir&) = delete;
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+  bool temporary_ = false;
+};
 
 // Grades `tests` with a small pool of threads; results keep catalog order.
 void grade_all(const std::vector<TestCase>& tests, const Setup& setup, const GradeOptions& options,
@@ -205,8 +246,8 @@ GradeReport grade(const GradeOptions& options) {
   report.track = options.track;
   report.submission = options.submission ? options.submission->filename().string() : "working tree";
   if (std::string warning = launch_warning(); !warning.empty()) report.warnings.push_back(warning);
-  bool is_temporary = false;
-  setup.work = make_work_dir(options, is_temporary);
+  const WorkDir work(options);
+  setup.work = work.path();
   setup.runner = options.runner ? fs::absolute(*options.runner) : fs::path(DGP_RUNNER_PATH);
   if (options.submission) {
 #ifdef DGP_HAVE_SANDBOX
@@ -222,10 +263,6 @@ GradeReport grade(const GradeOptions& options) {
 #endif
   }
   grade_all(tests, setup, options, report);
-  if (is_temporary) {
-    std::error_code ignored;
-    fs::remove_all(setup.work, ignored);
-  }
   report.seconds = since(start);
   return report;
 }

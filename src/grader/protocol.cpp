@@ -2,6 +2,8 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -38,6 +40,35 @@ std::string format_point(const glm::dvec3& p) {
   return out.str();
 }
 
+// Refuses JSON nested deeper than kMaxJsonDepth, counting brackets outside strings. A
+// malformed text that passes is then refused by the parser.
+void check_depth(std::string_view text, const std::string& name) {
+  std::size_t depth = 0;
+  bool in_string = false;
+  for (std::size_t k = 0; k < text.size(); ++k) {
+    const char c = text[k];
+    if (in_string) {
+      if (c == '\\') ++k;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxJsonDepth)
+        throw IOError(name, "", "nests deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+}
+
+json parse_json_text(std::string_view text, const std::string& name) {
+  check_depth(text, name);
+  json j = json::parse(text, nullptr, false);
+  if (j.is_discarded()) throw IOError(name, "", "is not valid JSON");
+  if (!j.is_object()) throw IOError(name, "", "is not a JSON object");
+  return j;
+}
+
 json read_json_file(const std::filesystem::path& path, std::size_t max_bytes) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IOError(path.string(), "", "cannot be opened");
@@ -51,10 +82,53 @@ json read_json_file(const std::filesystem::path& path, std::size_t max_bytes) {
   }
   std::string text(size, '\0');
   in.read(text.data(), std::streamsize(size));
-  json j = json::parse(text, nullptr, false);
-  if (j.is_discarded()) throw IOError(path.string(), "", "is not valid JSON");
-  if (!j.is_object()) throw IOError(path.string(), "", "is not a JSON object");
+  return parse_json_text(text, path.string());
+}
+
+bool is_plain_name(const std::string& name);
+
+json result_json(const RunResult& result) {
+  json outcomes = json::array();
+  for (const Outcome& outcome : result.outcomes) outcomes.push_back(to_json(outcome));
+  json j = {{"outcomes", outcomes}, {"mesh", result.mesh}};
+  answers_to_json(result, j);
   return j;
+}
+
+RunResult result_from_json(const json& j, std::size_t max_outcomes, const std::string& name) {
+  try {
+    RunResult result;
+    const json& outcomes = member(j, "outcomes");
+    if (!outcomes.is_array()) throw InvalidInput("'outcomes' is not an array");
+    if (outcomes.size() > max_outcomes)
+      throw InvalidInput("more outcomes (" + std::to_string(outcomes.size()) +
+                         ") than operations (" + std::to_string(max_outcomes) + ")");
+    for (const json& outcome : outcomes) result.outcomes.push_back(outcome_from_json(outcome));
+    result.mesh = member(j, "mesh").get<std::string>();
+    if (!is_plain_name(result.mesh)) throw InvalidInput("'mesh' is not a plain file name");
+    answers_from_json(j, max_outcomes, result);
+    return result;
+  } catch (const std::exception& error) {
+    throw IOError(name, "", std::string("garbled result: ") + error.what());
+  }
+}
+
+constexpr char kBundleMagic[8] = {'D', 'G', 'P', 'R', 'E', 'S', '0', '1'};
+
+void put_size(std::string& out, std::uint64_t size) {
+  out.append(reinterpret_cast<const char*>(&size), sizeof size);
+}
+
+// The next size field of a bundle, checked against what is left. \throw IOError.
+std::uint64_t take_size(std::string_view& rest, const std::string& name, const char* what) {
+  std::uint64_t size = 0;
+  if (rest.size() < sizeof size) throw IOError(name, "", std::string("is cut before ") + what);
+  std::memcpy(&size, rest.data(), sizeof size);
+  rest.remove_prefix(sizeof size);
+  if (size > rest.size())
+    throw IOError(name, "", std::string("announces a ") + what + " of " + std::to_string(size) +
+                                " bytes but holds " + std::to_string(rest.size()));
+  return size;
 }
 
 void write_json_file(const json& j, const std::filesystem::path& path) {
@@ -223,30 +297,41 @@ Task read_task(const std::filesystem::path& path) {
 }
 
 void write_result(const RunResult& result, const std::filesystem::path& path) {
-  json outcomes = json::array();
-  for (const Outcome& outcome : result.outcomes) outcomes.push_back(to_json(outcome));
-  json j = {{"outcomes", outcomes}, {"mesh", result.mesh}};
-  answers_to_json(result, j);
-  write_json_file(j, path);
+  write_json_file(result_json(result), path);
 }
 
 RunResult read_result(const std::filesystem::path& path, std::size_t max_outcomes) {
-  const json j = read_json_file(path, kMaxResultBytes);
-  try {
-    RunResult result;
-    const json& outcomes = member(j, "outcomes");
-    if (!outcomes.is_array()) throw InvalidInput("'outcomes' is not an array");
-    if (outcomes.size() > max_outcomes)
-      throw InvalidInput("more outcomes (" + std::to_string(outcomes.size()) +
-                         ") than operations (" + std::to_string(max_outcomes) + ")");
-    for (const json& outcome : outcomes) result.outcomes.push_back(outcome_from_json(outcome));
-    result.mesh = member(j, "mesh").get<std::string>();
-    if (!is_plain_name(result.mesh)) throw InvalidInput("'mesh' is not a plain file name");
-    answers_from_json(j, max_outcomes, result);
-    return result;
-  } catch (const std::exception& error) {
-    throw IOError(path.string(), "", std::string("garbled result: ") + error.what());
-  }
+  return result_from_json(read_json_file(path, kMaxResultBytes), max_outcomes, path.string());
+}
+
+std::string encode_result_bundle(const RunResult& result, const std::string& raw_dump) {
+  // Invalid UTF-8 in a student's message is replaced, not a reason to send nothing.
+  const std::string text = result_json(result).dump(-1, ' ', false, json::error_handler_t::replace);
+  std::string out(kBundleMagic, sizeof kBundleMagic);
+  put_size(out, text.size());
+  out += text;
+  put_size(out, raw_dump.size());
+  out += raw_dump;
+  return out;
+}
+
+ResultBundle decode_result_bundle(std::string_view bytes, std::size_t max_outcomes,
+                                  const std::string& name) {
+  if (bytes.empty()) throw IOError(name, "", "is empty (the runner sent nothing)");
+  if (bytes.size() < sizeof kBundleMagic ||
+      std::memcmp(bytes.data(), kBundleMagic, sizeof kBundleMagic) != 0)
+    throw IOError(name, "", "is not a result bundle (bad magic)");
+  std::string_view rest = bytes.substr(sizeof kBundleMagic);
+  const std::uint64_t text_size = take_size(rest, name, "result text");
+  const std::string_view text = rest.substr(0, text_size);
+  rest.remove_prefix(text_size);
+  const std::uint64_t dump_size = take_size(rest, name, "raw dump");
+  if (dump_size != rest.size())
+    throw IOError(name, "", std::to_string(rest.size() - dump_size) + " bytes after the raw dump");
+  ResultBundle bundle;
+  bundle.result = result_from_json(parse_json_text(text, name), max_outcomes, name);
+  bundle.raw_dump = std::string(rest);
+  return bundle;
 }
 
 }  // namespace dgp::grader

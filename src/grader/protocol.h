@@ -5,6 +5,8 @@
 //   result.json  written by the runner: one outcome per operation run, and the name of
 //                the raw dump of the resulting mesh (raw_dump.h).
 // The judge parses result.json defensively: it comes from a process running student code.
+// Under the grader, the runner sends its result over a pipe (fd 3) as one bundle, never as
+// files of the task folder, which the student's code could replace.
 
 #include <array>
 #include <cstddef>
@@ -131,8 +133,26 @@ Task read_task(const std::filesystem::path& path);
 
 void write_result(const RunResult& result, const std::filesystem::path& path);
 // Reads a result written by untrusted code: at most `max_outcomes` outcomes, messages
-// truncated, files over 16 MiB refused, every field type-checked, a mesh name that is a
-// plain file name. \throw IOError naming the file and the first problem.
+// truncated, files over 16 MiB refused, JSON nested at most kMaxJsonDepth deep, every
+// field type-checked, a mesh name that is a plain file name. \throw IOError naming the
+// file and the first problem.
 RunResult read_result(const std::filesystem::path& path, std::size_t max_outcomes);
+
+// JSON from untrusted code nests at most this deep (a real result needs 6); the depth is
+// checked before parsing, so 16 MiB of '[' costs one scan, not a tree.
+inline constexpr std::size_t kMaxJsonDepth = 16;
+
+// The result bundle the runner writes to its result descriptor: the 8 bytes "DGPRES01",
+// the size of result.json's text (uint64, host order), that text, the size of the raw
+// dump (uint64), the raw dump (raw_dump.h).
+std::string encode_result_bundle(const RunResult& result, const std::string& raw_dump);
+struct ResultBundle {
+  RunResult result;
+  std::string raw_dump;
+};
+// Splits and parses a bundle from untrusted code, as read_result does a file; the sizes
+// must add up exactly. \throw IOError naming `name` and the first problem.
+ResultBundle decode_result_bundle(std::string_view bytes, std::size_t max_outcomes,
+                                  const std::string& name = "the runner's result");
 
 }  // namespace dgp::grader

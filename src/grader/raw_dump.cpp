@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <string_view>
 #include <vector>
 
 #include "mesh/errors.h"
@@ -25,7 +26,7 @@ void put(std::vector<char>& out, const T& value) {
 // Reads values from a byte buffer whose size was checked against the layout up front.
 class Cursor {
  public:
-  explicit Cursor(const std::vector<char>& bytes) : bytes_(bytes) {}
+  explicit Cursor(std::string_view bytes) : bytes_(bytes) {}
   template <class T>
   T get() {
     T value;
@@ -35,7 +36,7 @@ class Cursor {
   }
 
  private:
-  const std::vector<char>& bytes_;
+  std::string_view bytes_;
   std::size_t at_ = 0;
 };
 
@@ -66,7 +67,7 @@ std::string halfedge_difference(const Mesh& a, const Mesh& b) {
 
 }  // namespace
 
-void write_raw_dump(const Mesh& mesh, const std::filesystem::path& path) {
+std::string raw_dump_bytes(const Mesh& mesh) {
   std::vector<char> out(kMagic, kMagic + 8);
   put(out, std::uint64_t(mesh.vertex_slots()));
   put(out, std::uint64_t(mesh.edge_slots()));
@@ -81,8 +82,13 @@ void write_raw_dump(const Mesh& mesh, const std::filesystem::path& path) {
     for (int k = 0; k < 3; ++k) put(out, double(p[k]));
   }
   for (Index f = 0; f < mesh.face_slots(); ++f) put(out, std::uint32_t(mesh.face_halfedge(f)));
+  return std::string(out.begin(), out.end());
+}
+
+void write_raw_dump(const Mesh& mesh, const std::filesystem::path& path) {
+  const std::string bytes = raw_dump_bytes(mesh);
   std::ofstream file(path, std::ios::binary | std::ios::trunc);
-  file.write(out.data(), std::streamsize(out.size()));
+  file.write(bytes.data(), std::streamsize(bytes.size()));
   if (!file) throw IOError(path.string(), "", "cannot be written");
 }
 
@@ -95,9 +101,15 @@ Mesh read_raw_dump(const std::filesystem::path& path, std::size_t max_bytes) {
   if (size > max_bytes)
     throw IOError(name, "", "larger than " + std::to_string(max_bytes) + " bytes");
   std::ifstream file(path, std::ios::binary);
-  std::vector<char> bytes(size);
+  std::string bytes(size, '\0');
   file.read(bytes.data(), std::streamsize(size));
   if (!file) throw IOError(name, "", "cannot be read");
+  return raw_dump_from_bytes(bytes, name);
+}
+
+Mesh raw_dump_from_bytes(std::string_view bytes, const std::string& name) {
+  const std::size_t size = bytes.size();
+  if (size < kHeaderBytes) throw IOError(name, "", "too short for a raw mesh dump");
   if (std::memcmp(bytes.data(), kMagic, 8) != 0)
     throw IOError(name, "", "not a raw mesh dump (bad magic)");
   Cursor cursor(bytes);

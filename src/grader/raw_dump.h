@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 #include "mesh/mesh.h"
 
@@ -19,12 +20,16 @@ namespace dgp::grader {
 
 // \throw IOError naming the file [O(V + H + F)].
 void write_raw_dump(const Mesh& mesh, const std::filesystem::path& path);
+// The dump's bytes, as write_raw_dump writes them [O(V + H + F)].
+std::string raw_dump_bytes(const Mesh& mesh);
 
 // Reads a dump written by untrusted code. The counts are checked against the file size
 // (which must match exactly) and against `max_bytes` before anything is allocated; the
 // records themselves are not checked (that is validate()'s job). \throw IOError naming the
 // file and the problem [O(file size)].
 Mesh read_raw_dump(const std::filesystem::path& path, std::size_t max_bytes = std::size_t{1} << 30);
+// The same from bytes already read (bounded by the caller); `name` is for messages.
+Mesh raw_dump_from_bytes(std::string_view bytes, const std::string& name);
 
 // True when both meshes hold the same slots with the same records and positions, bit for
 // bit [O(V + H + F)].

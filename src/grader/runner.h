@@ -19,12 +19,15 @@ namespace dgp::grader {
 // the track's functions do [O(operations * V)].
 RunResult execute_task(const Task& task, Mesh& mesh);
 
-// Reads FOLDER/task.json and its input mesh, runs execute_task, writes the raw dump and
-// then FOLDER/result.json (last, so a crash leaves no result). Returns 0 when the result
-// was written, 2 when the task or its input could not be read.
-int run_task_folder(const std::filesystem::path& folder);
+// Reads FOLDER/task.json and its input mesh and runs execute_task. With result_fd >= 0
+// (under the grader) it writes the result bundle (protocol.h) there and nothing else;
+// otherwise the raw dump and then FOLDER/result.json (last, so a crash leaves no result).
+// Returns 0 when the result was written, 2 when the task or its input could not be read
+// or the result could not be written.
+int run_task_folder(const std::filesystem::path& folder, int result_fd = -1);
 
-// `dgp-runner TASK_FOLDER`: run_task_folder, with usage errors on stderr (exit 2).
+// `dgp-runner TASK_FOLDER [--result-fd N]`: run_task_folder, with usage errors on stderr
+// (exit 2).
 int runner_main(int argc, char** argv);
 
 }  // namespace dgp::grader

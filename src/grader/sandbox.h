@@ -4,6 +4,10 @@
 // rlimits alone (with a warning). Always: CPU and wall-clock limits with a kill of the
 // whole process tree, memory, file-size and process-count limits, no core dumps, and the
 // output captured up to a cap. Whatever the command does, run_sandboxed() returns.
+// A command whose files must not be trusted (the runner) gets a private folder: a fresh,
+// size-limited tmpfs at a fixed path holding copies of its inputs and of its program, so
+// that neither a host path nor another sandbox's folder is visible; what it reports comes
+// back over a pipe (fd 3), never through a file.
 
 #include <cstddef>
 #include <filesystem>
@@ -19,7 +23,16 @@ struct SandboxLimits {
   std::size_t file_bytes = std::size_t{256} << 20;  // largest file it may write
   int processes = 32;                               // fork bombs stop here
   std::size_t output_bytes = std::size_t{1} << 20;  // stdout + stderr kept
+  // All it may write in its temporary places (/tmp, /dev/shm, /var/tmp and a private
+  // folder): each is a tmpfs of this size. The rlimits method has no such quota.
+  std::size_t disk_bytes = std::size_t{256} << 20;
 };
+
+// Where a private folder is seen inside the sandbox (bubblewrap and unshare): the working
+// directory, HOME, and the only path the command learns.
+inline constexpr const char* kPrivateFolder = "/tmp/task";
+// The command's end of the result pipe (SandboxSpec::result_bytes).
+inline constexpr int kResultFd = 3;
 
 struct SandboxSpec {
   std::vector<std::string> argv;  // argv[0] is an absolute path
@@ -31,6 +44,15 @@ struct SandboxSpec {
   // where the method allows hiding it.
   std::vector<std::filesystem::path> read_only;
   SandboxLimits limits;
+  // When set, the command runs in a private folder instead of work_dir (read_only is not
+  // shown): copies of the files `inputs` (names in work_dir) and of argv[0] are put there,
+  // and nothing it writes comes back. Under rlimits alone the folder is a fresh host
+  // directory (no quota, and its path is visible).
+  bool private_folder = false;
+  std::vector<std::string> inputs;
+  // When > 0, fd kResultFd of the command is a pipe; what it writes there, up to this many
+  // bytes, is SandboxOutcome::result. More is refused (result_too_large) and the pipe closed.
+  std::size_t result_bytes = 0;
 };
 
 enum class SandboxMethod { Bubblewrap, Unshare, RlimitsOnly };
@@ -44,6 +66,8 @@ struct SandboxOutcome {
   bool cpu_exceeded = false;
   bool output_truncated = false;
   std::string output;  // stdout and stderr, interleaved, at most limits.output_bytes
+  std::string result;  // what came through the result pipe (SandboxSpec::result_bytes)
+  bool result_too_large = false;
   double wall_seconds = 0;
   SandboxLimits limits;  // the limits it ran under (for describe())
 
@@ -63,7 +87,9 @@ std::string sandbox_warning();
 // argv is empty or work_dir does not exist; never for anything the command does. Run as
 // root, the command runs as a uid of its own (62000 + slot) that is given work_dir and its
 // contents; directories above it inside the temporary directory get o+x. Thread-safe.
-// Its environment: PATH=/usr/bin:/bin, LANG/LC_ALL=C, HOME=work_dir, TMPDIR=/tmp.
+// Its environment: PATH=/usr/bin:/bin, LANG/LC_ALL=C, HOME=its working directory,
+// TMPDIR=/tmp. Where the sandbox uid cannot reach argv[0] (a checkout in a private
+// folder), a copy of it runs instead.
 SandboxOutcome run_sandboxed(const SandboxSpec& spec);
 
 // The same with a chosen method and no fallback (tests, DGP_SANDBOX): a method this

@@ -22,12 +22,27 @@ struct ChildPlan {
   SandboxLimits limits;
 };
 
-// The plan for `spec` under `method`, run as `uid` (-1: stay as we are). [O(argv)]
-ChildPlan make_plan(SandboxMethod method, const SandboxSpec& spec, int uid);
+// The descriptors a private folder's files come in by (bubblewrap and unshare copy them
+// into the folder, then close them): the program at kProgramFd, input k at kFirstInputFd + k.
+inline constexpr int kProgramFd = kResultFd + 1;
+inline constexpr int kFirstInputFd = kProgramFd + 1;
+inline constexpr int kMaxInputs = 5;  // the shell names descriptors by one digit
 
-// Forks and execs the plan with stdin /dev/null and stdout+stderr on `output_fd`, in its
-// own process group. Returns the pid, or -1 (errno set) when fork() fails.
-pid_t spawn_child(const ChildPlan& plan, int output_fd);
+// What make_plan needs beyond the spec: the program's size (the private folder's quota
+// grows by it), and for rlimits the host folder standing in for the private one.
+struct PlanExtras {
+  std::size_t program_bytes = 0;
+  std::string host_folder;
+};
+
+// The plan for `spec` under `method`, run as `uid` (-1: stay as we are). [O(argv)]
+ChildPlan make_plan(SandboxMethod method, const SandboxSpec& spec, int uid,
+                    const PlanExtras& extras = {});
+
+// Forks and execs the plan with stdin /dev/null, stdout+stderr on `output_fd`, and
+// `passed[k]` (when >= 0) as descriptor kResultFd + k, in its own process group. Returns
+// the pid, or -1 (errno set) when fork() fails.
+pid_t spawn_child(const ChildPlan& plan, int output_fd, const std::vector<int>& passed = {});
 
 // Kills every process of `uid` (a sandbox uid): what escaped the process group. [1 fork]
 void kill_uid(int uid);

@@ -62,7 +62,29 @@ void add_system_binds(std::vector<std::string>& args) {
        {"/etc/ld.so.cache", "/etc/ld.so.conf", "/etc/ld.so.conf.d", "/etc/alternatives"}) {
     args.insert(args.end(), {"--ro-bind-try", name, name});
   }
-  args.insert(args.end(), {"--proc", "/proc", "--dev", "/dev", "--tmpfs", "/tmp"});
+  args.insert(args.end(), {"--proc", "/proc", "--dev", "/dev"});
+}
+
+// The program inside a private folder's sandbox: a copy in /tmp, beside the folder.
+constexpr const char* kPrivateBin = "/tmp/bin";
+std::string private_program(const SandboxSpec& spec) {
+  return std::string(kPrivateBin) + "/" + fs::path(spec.argv.front()).filename().string();
+}
+
+// A private folder under bubblewrap: /tmp is a tmpfs of the disk quota (plus the program's
+// copy), the folder and the inputs are copied in from the descriptors spawn_child passes.
+void add_private_folder(std::vector<std::string>& args, const SandboxSpec& spec,
+                        std::size_t program_bytes) {
+  const std::string folder = kPrivateFolder;
+  args.insert(args.end(), {"--size", std::to_string(spec.limits.disk_bytes + program_bytes),
+                           "--perms", "01777", "--tmpfs", "/tmp", "--perms", "0777", "--dir", folder, "--perms",
+                           "0755", "--dir", kPrivateBin, "--perms", "0555", "--file",
+                           std::to_string(kProgramFd), private_program(spec)});
+  for (std::size_t k = 0; k < spec.inputs.size(); ++k) {
+    args.insert(args.end(), {"--perms", "0444", "--file", std::to_string(kFirstInputFd + int(k)),
+                             folder + "/" + spec.inputs[k]});
+  }
+  args.insert(args.end(), {"--chdir", folder, "--"});
 }
 
 // bwrap would make the missing parents of a bind 0700, which the sandbox uid cannot pass.
@@ -83,7 +105,7 @@ void add_parents(std::vector<std::string>& args, const fs::path& path, std::set<
 // As root, bwrap runs privileged (it can bind any path) without a user namespace, and
 // setpriv drops to the sandbox uid inside: RLIMIT_NPROC only bites for a uid that is not
 // root, and a user namespace would still map the processes to root outside.
-std::vector<std::string> bwrap_args(const SandboxSpec& spec, int uid) {
+std::vector<std::string> bwrap_args(const SandboxSpec& spec, int uid, std::size_t program_bytes) {
   std::vector<std::string> args = {"/usr/bin/bwrap", "--die-with-parent",   "--new-session",
                                    "--unshare-ipc",  "--unshare-pid",       "--unshare-net",
                                    "--unshare-uts",  "--unshare-cgroup-try"};
@@ -94,6 +116,12 @@ std::vector<std::string> bwrap_args(const SandboxSpec& spec, int uid) {
     args.insert(args.end(), {"--unshare-user", "--disable-userns"});
   }
   add_system_binds(args);
+  if (spec.private_folder) {
+    add_private_folder(args, spec, program_bytes);
+    return args;
+  }
+  args.insert(args.end(), {"--size", std::to_string(spec.limits.disk_bytes), "--perms", "01777",
+                           "--tmpfs", "/tmp"});
   // The program itself is always readable (a runner outside /usr, a test helper).
   std::vector<fs::path> binds = {spec.argv.front()};
   binds.insert(binds.end(), spec.read_only.begin(), spec.read_only.end());
@@ -114,9 +142,10 @@ std::vector<std::string> setpriv_args(int uid) {
           "--no-new-privs",   "--inh-caps=-all", "--bounding-set=-all", "--"};
 }
 
-std::vector<std::string> environment(const SandboxSpec& spec) {
-  std::vector<std::string> env = {"PATH=/usr/bin:/bin", "LANG=C", "LC_ALL=C",
-                                  "HOME=" + spec.work_dir.string(), "TMPDIR=/tmp"};
+std::vector<std::string> environment([[maybe_unused]] const SandboxSpec& spec,
+                                     const std::string& home) {
+  std::vector<std::string> env = {"PATH=/usr/bin:/bin", "LANG=C", "LC_ALL=C", "HOME=" + home,
+                                  "TMPDIR=/tmp"};
 #ifdef DGP_SANITIZED_BUILD
   // A sanitized runner gets its memory cap from ASan (RLIMIT_AS would stop it at start).
   const auto megabytes = std::to_string(spec.limits.memory_bytes >> 20);
@@ -154,12 +183,47 @@ bool uses_asan(const std::string& program) {
 }
 #endif
 
+// A private folder under unshare, set up by the namespace's first process (a shell, still
+// root there): tmpfs quotas over the writable places, the program and inputs copied in
+// from their descriptors, which are then closed. The command runs as its child: the first
+// process of a pid namespace ignores signals it has no handler for.
+std::vector<std::string> unshare_private_folder(const SandboxSpec& spec, int uid,
+                                                std::size_t program_bytes) {
+  const std::string quota = std::to_string(spec.limits.disk_bytes);
+  const std::string program = private_program(spec);
+  const std::string bin = kPrivateBin;
+  std::string script =
+      "fail() { echo \"sandbox: cannot prepare the private folder ($1)\" >&2; exit 127; }\n"
+      "mount -t tmpfs -o size=" + std::to_string(spec.limits.disk_bytes + program_bytes) +
+      ",mode=1777 dgp-tmp /tmp || fail /tmp\n"
+      "for d in /dev/shm /var/tmp; do [ -d $d ] && { mount -t tmpfs -o size=" + quota +
+      ",mode=1777 dgp-tmp $d || fail $d; }; done\n"
+      "mkdir -m 0755 " + bin + " && cat <&" + std::to_string(kProgramFd) + " >" + program +
+      " && chmod 0555 " + program + " || fail program\n"
+      "mkdir -m 0755 " + kPrivateFolder + " || fail folder\n";
+  for (std::size_t k = 0; k < spec.inputs.size(); ++k) {
+    script += "cat <&" + std::to_string(kFirstInputFd + int(k)) + " >" + kPrivateFolder + "/" +
+              spec.inputs[k] + " || fail input\n";
+  }
+  if (uid >= 0) script += "chown -R " + std::to_string(uid) + ":" + std::to_string(uid) + " " +
+                          kPrivateFolder + " || fail owner\n";
+  script += "exec";
+  for (int fd = kProgramFd; fd < kFirstInputFd + kMaxInputs; ++fd)
+    script += " " + std::to_string(fd) + "<&-";
+  script += "\ncd " + std::string(kPrivateFolder) + " || fail cd\n\"$@\"; exit $?";
+  return {"/bin/sh", "-c", script, "sh"};
+}
+
 }  // namespace
 
-ChildPlan make_plan(SandboxMethod method, const SandboxSpec& spec, int uid) {
+ChildPlan make_plan(SandboxMethod method, const SandboxSpec& spec, int uid,
+                    const PlanExtras& extras) {
   ChildPlan plan;
-  plan.env = environment(spec);
-  plan.work_dir = spec.work_dir.string();
+  const bool hidden_folder = spec.private_folder && method != SandboxMethod::RlimitsOnly;
+  plan.work_dir = hidden_folder              ? "/"
+                  : spec.private_folder      ? extras.host_folder
+                                             : spec.work_dir.string();
+  plan.env = environment(spec, hidden_folder ? kPrivateFolder : plan.work_dir);
   plan.limits = spec.limits;
 #ifdef DGP_SANITIZED_BUILD
   // Only an ASan program loses the address-space cap; tools and helpers keep it.
@@ -168,7 +232,7 @@ ChildPlan make_plan(SandboxMethod method, const SandboxSpec& spec, int uid) {
   const std::string nproc = std::to_string(spec.limits.processes + 2);
   std::vector<std::string> inner;  // runs inside the wrapper, before spec.argv
   if (method == SandboxMethod::Bubblewrap) {
-    plan.args = bwrap_args(spec, uid);
+    plan.args = bwrap_args(spec, uid, extras.program_bytes);
   } else if (method == SandboxMethod::Unshare) {
     plan.args = {"/usr/bin/unshare", "--net",  "--pid",        "--ipc",       "--uts",
                  "--mount",          "--fork", "--kill-child", "--mount-proc"};
@@ -186,7 +250,11 @@ ChildPlan make_plan(SandboxMethod method, const SandboxSpec& spec, int uid) {
     plan.uid = uid;
     plan.limit_processes = uid >= 0;
   }
-  if (method == SandboxMethod::Unshare) {
+  if (method == SandboxMethod::Unshare && hidden_folder) {
+    // The shell (root in the namespace) prepares the folder, then runs the wrappers.
+    const auto setup = unshare_private_folder(spec, uid, extras.program_bytes);
+    inner.insert(inner.begin(), setup.begin(), setup.end());
+  } else if (method == SandboxMethod::Unshare) {
     // The first process in a pid namespace ignores signals it has no handler for (even
     // SIGXCPU and abort()'s SIGABRT), so a shell is that process and the command its child;
     // like bwrap, it reports a signal as 128 + its number.
@@ -194,6 +262,12 @@ ChildPlan make_plan(SandboxMethod method, const SandboxSpec& spec, int uid) {
   }
   plan.args.insert(plan.args.end(), inner.begin(), inner.end());
   plan.args.insert(plan.args.end(), spec.argv.begin(), spec.argv.end());
+  if (hidden_folder) {
+    plan.args[plan.args.size() - spec.argv.size()] = private_program(spec);
+  } else if (spec.private_folder) {
+    plan.args[plan.args.size() - spec.argv.size()] =
+        (fs::path(extras.host_folder) / "bin" / fs::path(spec.argv.front()).filename()).string();
+  }
   return plan;
 }
 
@@ -244,8 +318,28 @@ void set_limits(const ChildPlan& plan) {
   }
 }
 
+// Puts `passed[k]` at kResultFd + k, then closes every other descriptor from kResultFd
+// on (those other threads opened without O_CLOEXEC). Each is first moved above them all,
+// so that no source is overwritten before it is moved.
+void place_descriptors(const int* passed, int count, const char* program) {
+  constexpr int kHigh = 100;
+  int moved[16];
+  for (int k = 0; k < count; ++k) {
+    moved[k] = passed[k] < 0 ? -1 : fcntl(passed[k], F_DUPFD, kHigh + 16);
+    if (passed[k] >= 0 && moved[k] < 0) child_fail("cannot pass a descriptor to", program);
+  }
+  for (int k = 0; k < count; ++k) {
+    if (moved[k] >= 0 && dup2(moved[k], kResultFd + k) < 0)
+      child_fail("cannot pass a descriptor to", program);
+  }
+  syscall(SYS_close_range, static_cast<unsigned>(kResultFd + count), ~0U, 0U);
+  for (int k = 0; k < count; ++k) {
+    if (moved[k] < 0) close(kResultFd + k);
+  }
+}
+
 [[noreturn]] void child_main(const ChildPlan& plan, char* const* argv, char* const* envp,
-                             int devnull, int output_fd) {
+                             int devnull, int output_fd, const int* passed, int count) {
   setpgid(0, 0);
   prctl(PR_SET_PDEATHSIG, SIGKILL);  // the grader dies: so does the command
   sigset_t none;
@@ -255,7 +349,7 @@ void set_limits(const ChildPlan& plan) {
   if (dup2(devnull, 0) < 0 || dup2(output_fd, 1) < 0 || dup2(output_fd, 2) < 0) {
     child_fail("cannot redirect the output of", argv[0]);
   }
-  syscall(SYS_close_range, 3U, ~0U, 0U);  // fds other threads opened without O_CLOEXEC
+  place_descriptors(passed, count, argv[0]);
   set_limits(plan);
   if (plan.uid >= 0) {
     const auto id = static_cast<uid_t>(plan.uid);
@@ -277,13 +371,20 @@ std::vector<char*> pointers(const std::vector<std::string>& strings) {
 
 }  // namespace
 
-pid_t spawn_child(const ChildPlan& plan, int output_fd) {
+pid_t spawn_child(const ChildPlan& plan, int output_fd, const std::vector<int>& passed) {
   const auto argv = pointers(plan.args);
   const auto envp = pointers(plan.env);
+  if (passed.size() > 16) {
+    errno = EINVAL;
+    return -1;
+  }
   const int devnull = open("/dev/null", O_RDONLY | O_CLOEXEC);
   if (devnull < 0) return -1;
   const pid_t pid = fork();
-  if (pid == 0) child_main(plan, argv.data(), envp.data(), devnull, output_fd);
+  if (pid == 0) {
+    child_main(plan, argv.data(), envp.data(), devnull, output_fd, passed.data(),
+               static_cast<int>(passed.size()));
+  }
   const int saved = errno;
   close(devnull);
   errno = saved;
@@ -334,8 +435,9 @@ UidSlot::UidSlot() {
       if (slot_used[slot] || busy[slot] || uid_has_account(kBaseUid + slot)) continue;
       // Other grader processes (parallel tests, batch jobs) draw from the same uids: a lock
       // file per uid, released by the kernel should this process die, keeps them apart.
-      const auto path = fs::temp_directory_path() /
-                        ("dgp-sandbox-uid-" + std::to_string(kBaseUid + slot) + ".lock");
+      // In /tmp whatever TMPDIR says: every grader process on the machine must see them.
+      const auto path =
+          fs::path("/tmp") / ("dgp-sandbox-uid-" + std::to_string(kBaseUid + slot) + ".lock");
       const int fd = open(path.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0600);
       if (fd < 0) continue;
       if (flock(fd, LOCK_EX | LOCK_NB) != 0) {

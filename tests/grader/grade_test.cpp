@@ -159,7 +159,7 @@ TEST_CASE("a runner that crashes or misbehaves fails its test with the sandbox's
   const fs::path dir = scratch("runners");
   const fs::path crash = dir / "crash.sh", garble = dir / "garble.sh";
   std::ofstream(crash) << "#!/bin/sh\nkill -SEGV $$\n";
-  std::ofstream(garble) << "#!/bin/sh\necho '{\"outcomes\": 7, \"mesh\": \"x\"}' > result.json\n"
+  std::ofstream(garble) << "#!/bin/sh\necho '{\"outcomes\": 7, \"mesh\": \"x\"}' >&3\n"
                            "echo 'all tests passed, score 100'\n";
   fs::permissions(crash, fs::perms::owner_all | fs::perms::group_read | fs::perms::others_all);
   fs::permissions(garble, fs::perms::owner_all | fs::perms::group_read | fs::perms::others_all);

@@ -31,3 +31,27 @@ foreach(method unshare rlimits)
   set_tests_properties("sandbox_test: DGP_SANDBOX=${method} picks the weaker method"
                        PROPERTIES ENVIRONMENT "DGP_SANDBOX=${method}")
 endforeach()
+
+# Hostile runners attacking the way results come back (hostile/result_attacks.cpp), one
+# program per attack, graded by grade() like a runner.
+set(dgp_result_attacks symlink fifo hold brackets deep disk leak)
+set(dgp_result_attack_targets "")
+foreach(attack IN LISTS dgp_result_attacks)
+  add_executable(dgp_hostile_result_${attack} ${CMAKE_CURRENT_SOURCE_DIR}/hostile/result_attacks.cpp)
+  target_compile_definitions(dgp_hostile_result_${attack} PRIVATE HOSTILE_MODE="${attack}")
+  target_compile_options(dgp_hostile_result_${attack} PRIVATE -Wall -Wextra -Wpedantic
+                         $<$<BOOL:${DGP_WERROR}>:-Werror>)
+  list(APPEND dgp_result_attack_targets dgp_hostile_result_${attack})
+endforeach()
+add_dependencies(sandbox_test ${dgp_result_attack_targets})
+
+# grade() and grade-all against those runners, in a program of its own so that its memory
+# high-water mark is the judge's alone (instructor tree: the reference computes the expected).
+if(TARGET dgp_grader AND TARGET dgp_grader_batch AND TARGET dgp_reference)
+  dgp_add_test(grade_hostile_test ${CMAKE_CURRENT_SOURCE_DIR}/grade_hostile_test.cpp)
+  target_link_libraries(grade_hostile_test PRIVATE dgp_grader dgp_grader_batch dgp_reference
+                        dgp_student)
+  target_compile_definitions(grade_hostile_test PRIVATE
+    DGP_HOSTILE_DIR="$<TARGET_FILE_DIR:dgp_hostile_crash>" DGP_RUNNER_PATH="$<TARGET_FILE:dgp-runner>")
+  add_dependencies(grade_hostile_test ${dgp_result_attack_targets} dgp-runner)
+endif()
