@@ -88,7 +88,7 @@ TEST_CASE("a result pipe held open by an escaped process does not hang the judge
   check_zero(grade_with(attack("hold")), "garbled result", "announces a result text of 1000");
 }
 
-TEST_CASE("16 MiB of '[' is refused unread; deep nesting is refused before parsing",
+TEST_CASE("16 MiB of brackets is refused unread, deep nesting before parsing",
           "[grader][hostile]") {
   check_zero(grade_with(attack("brackets")), "result too large", "it was not read");
   check_zero(grade_with(attack("deep")), "garbled result", "nests deeper than 16 levels");
