@@ -142,8 +142,9 @@ struct Prepared {
       if (fd >= 0) close(fd);
     }
   }
-  int open_passed(const fs::path& path, const char* what) {
-    const int fd = open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
+  // The program is the caller's (it may be a link, as /bin/sh is); an input never is.
+  int open_passed(const fs::path& path, const char* what, bool follow = false) {
+    const int fd = open(path.c_str(), O_RDONLY | O_CLOEXEC | (follow ? 0 : O_NOFOLLOW));
     if (fd < 0 && failure.empty())
       failure = std::string("sandbox: cannot open ") + what + " " + path.string() + " (" +
                 std::strerror(errno) + ")";
@@ -154,7 +155,7 @@ struct Prepared {
 
 // A private folder under bubblewrap or unshare: the program and the inputs as descriptors.
 void pass_private_files(const SandboxSpec& spec, Prepared& prepared) {
-  const int program = prepared.open_passed(spec.argv.front(), "the program");
+  const int program = prepared.open_passed(spec.argv.front(), "the program", true);
   struct stat info {};
   if (program >= 0 && fstat(program, &info) == 0)
     prepared.extras.program_bytes = static_cast<std::size_t>(info.st_size);

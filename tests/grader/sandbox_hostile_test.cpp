@@ -226,3 +226,95 @@ TEST_CASE("A printed verdict is only output", "[sandbox][hostile]") {
     CHECK(contains(outcome.output, "All tests passed"));
   }
 }
+
+namespace {
+
+std::string result_attack(const std::string& name) {
+  return std::string(DGP_HOSTILE_DIR) + "/dgp_hostile_result_" + name;
+}
+
+// A private-folder launch of `program` with one input file, task.json.
+SandboxSpec private_spec(const fs::path& dir, const std::string& program) {
+  std::ofstream(dir / "task.json") << "{\"the\": \"input\"}\n";
+  auto spec = small_spec(dir, {program});
+  spec.private_folder = true;
+  spec.inputs = {"task.json"};
+  spec.limits.disk_bytes = std::size_t{16} << 20;
+  return spec;
+}
+
+}  // namespace
+
+TEST_CASE("A private folder holds copies of the inputs, shows no host path, keeps nothing",
+          "[sandbox][hostile]") {
+  for (auto method : working_methods()) {
+    INFO("method " << to_string(method));
+    TempDir dir;
+    auto spec = private_spec(dir.path, "/bin/sh");
+    spec.argv = {"/bin/sh", "-c", "cat task.json; echo written > mine.txt; pwd; echo PWD=$PWD",
+                 process_token()};
+    const auto copied = run_sandboxed(spec, method);
+    INFO(copied.output);
+    CHECK(copied.exited_cleanly());
+    CHECK(contains(copied.output, "{\"the\": \"input\"}"));
+    CHECK_FALSE(fs::exists(dir.path / "mine.txt"));  // nothing written comes back
+    const auto leak = run_sandboxed(private_spec(dir.path, result_attack("leak")), method);
+    INFO(leak.output);
+    CHECK(leak.exit_code == 1);
+    CHECK_FALSE(contains(leak.output, dir.path.string()));
+    CHECK_FALSE(contains(leak.output, DGP_HOSTILE_DIR));
+    if (method != SandboxMethod::RlimitsOnly) {
+      CHECK(contains(copied.output, "\n/tmp/task\nPWD=/tmp/task\n"));
+      CHECK(contains(leak.output, "cwd /tmp/task\n"));
+      CHECK(contains(leak.output, "exe /tmp/bin/dgp_hostile_result_leak\n"));
+    }
+    check_machine_fine(method);
+  }
+}
+
+TEST_CASE("Filling the disk stops at the quota", "[sandbox][hostile]") {
+  for (auto method : working_methods()) {
+    if (method == SandboxMethod::RlimitsOnly) continue;  // no quota: the warned fallback
+    INFO("method " << to_string(method));
+    TempDir dir;
+    auto spec = private_spec(dir.path, result_attack("disk"));
+    spec.limits.wall_seconds = 20;
+    const auto outcome = run_sandboxed(spec, method);
+    INFO(outcome.output);
+    std::smatch match;
+    const std::string output = outcome.output;
+    REQUIRE(std::regex_search(output, match, std::regex("wrote (\\d+) bytes")));
+    const double written = std::stod(match[1]);
+    // /tmp (where the folder is), and under unshare /dev/shm and /var/tmp: 16 MiB each.
+    CHECK(written >= double(8 << 20));
+    CHECK(written <= double(3 * (16 << 20) + (1 << 20)));
+    check_machine_fine(method);
+  }
+}
+
+TEST_CASE("The result pipe brings back what was sent, refuses too much, never hangs",
+          "[sandbox][hostile]") {
+  for (auto method : working_methods()) {
+    INFO("method " << to_string(method));
+    TempDir dir;
+    auto spec = small_spec(dir.path, {"/bin/sh", "-c", "printf 'the result' >&3", "sh"});
+    spec.result_bytes = 100;
+    const auto sent = run_sandboxed(spec, method);
+    CHECK(sent.exited_cleanly());
+    CHECK(sent.result == "the result");
+    CHECK_FALSE(sent.result_too_large);
+    spec.result_bytes = 4;
+    const auto large = run_sandboxed(spec, method);
+    CHECK(large.result_too_large);
+    CHECK(large.result.size() <= 4);
+    auto held = private_spec(dir.path, result_attack("hold"));
+    held.result_bytes = 100;
+    held.limits.wall_seconds = 20;
+    const auto hold = run_sandboxed(held, method);
+    INFO(hold.output);
+    CHECK(hold.exit_code == 0);
+    CHECK(hold.wall_seconds < 4);  // not the 20 s wall clock: the escaped holder is killed
+    CHECK(hold.result.size() == 16);
+    check_machine_fine(method);
+  }
+}
