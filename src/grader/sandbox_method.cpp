@@ -83,7 +83,9 @@ Choice choose() {
     }
     choice.warning += why + "; ";
   }
-  choice.warning += "sandbox: rlimits only: the command sees the network and the file system";
+  choice.warning +=
+      "sandbox: rlimits only: the command sees the network and the file system, and its "
+      "writes have no disk quota";
   if (geteuid() != 0) choice.warning += ", and its process count is not limited";
   return choice;
 }

@@ -117,6 +117,42 @@ TEST_CASE("a result file larger than the cap is refused without reading it", "[g
   fs::remove(path);
 }
 
+TEST_CASE("a result bundle round trips; a cut, padded or deep one is refused",
+          "[grader][protocol]") {
+  const Mesh mesh = icosphere(1);
+  const std::string raw = raw_dump_bytes(mesh);
+  const std::string bundle = encode_result_bundle(sample_result(), raw);
+  const ResultBundle back = decode_result_bundle(bundle, 3);
+  CHECK(back.result == sample_result());
+  CHECK(back.raw_dump == raw);
+  CHECK(same_raw_records(raw_dump_from_bytes(back.raw_dump, "dump"), mesh));
+  auto refused = [](const std::string& bytes, std::size_t most, const std::string& why) {
+    try {
+      decode_result_bundle(bytes, most);
+      FAIL("accepted");
+    } catch (const IOError& error) {
+      INFO(error.what());
+      CHECK(std::string(error.what()).find(why) != std::string::npos);
+    }
+  };
+  refused("", 3, "the runner sent nothing");
+  refused("DGPRAW01", 3, "bad magic");
+  refused(bundle.substr(0, bundle.size() - 1), 3, "announces a raw dump");
+  refused(bundle + "x", 3, "1 bytes after the raw dump");
+  refused(bundle.substr(0, 12), 3, "cut before result text");
+  refused(bundle, 2, "more outcomes (3) than operations (2)");
+  // Depth is checked before parsing: brackets inside strings do not count.
+  RunResult quoted;
+  quoted.outcomes = {{OutcomeStatus::Threw, std::nullopt, std::string(100, '[')}};
+  CHECK(decode_result_bundle(encode_result_bundle(quoted, raw), 1).result == quoted);
+  const std::string deep = std::string(kMaxJsonDepth + 1, '[') + std::string(kMaxJsonDepth + 1, ']');
+  std::string text = "DGPRES01";
+  const std::uint64_t text_size = deep.size(), raw_size = 0;
+  text.append(reinterpret_cast<const char*>(&text_size), 8).append(deep);
+  text.append(reinterpret_cast<const char*>(&raw_size), 8);
+  refused(text, 3, "nests deeper than 16 levels");
+}
+
 TEST_CASE("the raw dump carries erased slots and broken records back unchanged",
           "[grader][protocol]") {
   const fs::path path = scratch("mesh.raw");
