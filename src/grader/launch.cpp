@@ -24,9 +24,9 @@ void read_result_pipe(int fd, Launch& launch, std::size_t limit,
                       std::chrono::steady_clock::time_point deadline) {
   char buffer[65536];
   for (;;) {
-    const auto left = std::chrono::ceil<std::chrono::milliseconds>(
-                          deadline - std::chrono::steady_clock::now())
-                          .count();
+    const auto left =
+        std::chrono::ceil<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now())
+            .count();
     pollfd entry{fd, POLLIN, 0};
     if (left <= 0 || poll(&entry, 1, static_cast<int>(left)) <= 0) return;
     const ssize_t n = read(fd, buffer, sizeof buffer);
@@ -107,8 +107,8 @@ Launch launch_runner(const std::filesystem::path& runner, const std::filesystem:
   // The inputs are kilobytes and a result is sent, not written: a few files' room.
   spec.limits.disk_bytes = std::size_t{64} << 20;
   const SandboxOutcome outcome = run_sandboxed(spec);
-  Launch launch{outcome.exited_cleanly(), outcome.describe(), outcome.output, outcome.result,
-                outcome.result_too_large, outcome.wall_seconds};
+  Launch launch{outcome.exited_cleanly(), outcome.describe(),       outcome.output,
+                outcome.result,           outcome.result_too_large, outcome.wall_seconds};
   return launch;
 #else
   return fork_exec(runner, folder, timeout_seconds, result_bytes);

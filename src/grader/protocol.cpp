@@ -48,8 +48,11 @@ void check_depth(std::string_view text, const std::string& name) {
   for (std::size_t k = 0; k < text.size(); ++k) {
     const char c = text[k];
     if (in_string) {
-      if (c == '\\') ++k;
-      else if (c == '"') in_string = false;
+      if (c == '\\') {
+        ++k;  // an escaped character, perhaps a quote
+      } else if (c == '"') {
+        in_string = false;
+      }
     } else if (c == '"') {
       in_string = true;
     } else if (c == '[' || c == '{') {
@@ -126,8 +129,9 @@ std::uint64_t take_size(std::string_view& rest, const std::string& name, const c
   std::memcpy(&size, rest.data(), sizeof size);
   rest.remove_prefix(sizeof size);
   if (size > rest.size())
-    throw IOError(name, "", std::string("announces a ") + what + " of " + std::to_string(size) +
-                                " bytes but holds " + std::to_string(rest.size()));
+    throw IOError(name, "",
+                  std::string("announces a ") + what + " of " + std::to_string(size) +
+                      " bytes but holds " + std::to_string(rest.size()));
   return size;
 }
 

@@ -107,7 +107,8 @@ class Staging {
 // file readable and executable by them (a checkout in a 0700 folder is not).
 bool others_can_run(const fs::path& program) {
   struct stat info {};
-  if (stat(program.c_str(), &info) != 0 || (info.st_mode & (S_IROTH | S_IXOTH)) != (S_IROTH | S_IXOTH))
+  if (stat(program.c_str(), &info) != 0 ||
+      (info.st_mode & (S_IROTH | S_IXOTH)) != (S_IROTH | S_IXOTH))
     return false;
   for (auto dir = program.parent_path(); !dir.empty(); dir = dir.parent_path()) {
     if (stat(dir.c_str(), &info) != 0 || !(info.st_mode & S_IXOTH)) return false;
@@ -171,7 +172,8 @@ void stage_private_folder(const SandboxSpec& spec, int uid, Prepared& prepared) 
     return;
   }
   prepared.extras.host_folder = folder.string();
-  bool ok = copy_program(spec.argv.front(), folder / "bin" / fs::path(spec.argv.front()).filename());
+  bool ok =
+      copy_program(spec.argv.front(), folder / "bin" / fs::path(spec.argv.front()).filename());
   std::error_code error;
   for (const auto& name : spec.inputs) {
     if (fs::is_symlink(spec.work_dir / name, error)) ok = false;
@@ -190,8 +192,7 @@ void prepare(SandboxMethod method, SandboxSpec& spec, int uid, Prepared& prepare
   } else {
     if (method != SandboxMethod::Bubblewrap && uid >= 0 && !others_can_run(spec.argv.front())) {
       prepared.program_copy = std::make_unique<Staging>("dgp-sandbox-program");
-      const fs::path copy =
-          prepared.program_copy->path() / fs::path(spec.argv.front()).filename();
+      const fs::path copy = prepared.program_copy->path() / fs::path(spec.argv.front()).filename();
       if (prepared.program_copy->path().empty() || !copy_program(spec.argv.front(), copy)) {
         prepared.failure = "sandbox: cannot copy " + spec.argv.front() + " where it may run";
       }

@@ -77,9 +77,9 @@ void add_private_folder(std::vector<std::string>& args, const SandboxSpec& spec,
                         std::size_t program_bytes) {
   const std::string folder = kPrivateFolder;
   args.insert(args.end(), {"--size", std::to_string(spec.limits.disk_bytes + program_bytes),
-                           "--perms", "01777", "--tmpfs", "/tmp", "--perms", "0777", "--dir", folder, "--perms",
-                           "0755", "--dir", kPrivateBin, "--perms", "0555", "--file",
-                           std::to_string(kProgramFd), private_program(spec)});
+                           "--perms", "01777", "--tmpfs", "/tmp", "--perms", "0777", "--dir",
+                           folder, "--perms", "0755", "--dir", kPrivateBin, "--perms", "0555",
+                           "--file", std::to_string(kProgramFd), private_program(spec)});
   for (std::size_t k = 0; k < spec.inputs.size(); ++k) {
     args.insert(args.end(), {"--perms", "0444", "--file", std::to_string(kFirstInputFd + int(k)),
                              folder + "/" + spec.inputs[k]});
@@ -189,28 +189,29 @@ bool uses_asan(const std::string& program) {
 // process of a pid namespace ignores signals it has no handler for.
 std::vector<std::string> unshare_private_folder(const SandboxSpec& spec, int uid,
                                                 std::size_t program_bytes) {
+  const std::string folder = kPrivateFolder, program = private_program(spec);
+  const std::string tmp_size = std::to_string(spec.limits.disk_bytes + program_bytes);
   const std::string quota = std::to_string(spec.limits.disk_bytes);
-  const std::string program = private_program(spec);
-  const std::string bin = kPrivateBin;
   std::string script =
-      "fail() { echo \"sandbox: cannot prepare the private folder ($1)\" >&2; exit 127; }\n"
-      "mount -t tmpfs -o size=" + std::to_string(spec.limits.disk_bytes + program_bytes) +
-      ",mode=1777 dgp-tmp /tmp || fail /tmp\n"
-      "for d in /dev/shm /var/tmp; do [ -d $d ] && { mount -t tmpfs -o size=" + quota +
-      ",mode=1777 dgp-tmp $d || fail $d; }; done\n"
-      "mkdir -m 0755 " + bin + " && cat <&" + std::to_string(kProgramFd) + " >" + program +
-      " && chmod 0555 " + program + " || fail program\n"
-      "mkdir -m 0755 " + kPrivateFolder + " || fail folder\n";
+      "fail() { echo \"sandbox: cannot prepare the private folder ($1)\" >&2; exit 127; }\n";
+  script += "mount -t tmpfs -o size=" + tmp_size + ",mode=1777 dgp-tmp /tmp || fail /tmp\n";
+  script += "for d in /dev/shm /var/tmp; do [ -d $d ] && { mount -t tmpfs -o size=" + quota +
+            ",mode=1777 dgp-tmp $d || fail $d; }; done\n";
+  script += "mkdir -m 0755 " + std::string(kPrivateBin) + " || fail bin\n";
+  script += "cat <&" + std::to_string(kProgramFd) + " >" + program + " || fail program\n";
+  script += "chmod 0555 " + program + " && mkdir -m 0755 " + folder + " || fail folder\n";
   for (std::size_t k = 0; k < spec.inputs.size(); ++k) {
-    script += "cat <&" + std::to_string(kFirstInputFd + int(k)) + " >" + kPrivateFolder + "/" +
+    script += "cat <&" + std::to_string(kFirstInputFd + int(k)) + " >" + folder + "/" +
               spec.inputs[k] + " || fail input\n";
   }
-  if (uid >= 0) script += "chown -R " + std::to_string(uid) + ":" + std::to_string(uid) + " " +
-                          kPrivateFolder + " || fail owner\n";
+  if (uid >= 0) {
+    const std::string id = std::to_string(uid);
+    script += "chown -R " + id + ":" + id + " " + folder + " || fail owner\n";
+  }
   script += "exec";
   for (int fd = kProgramFd; fd < kFirstInputFd + kMaxInputs; ++fd)
     script += " " + std::to_string(fd) + "<&-";
-  script += "\ncd " + std::string(kPrivateFolder) + " || fail cd\n\"$@\"; exit $?";
+  script += "\ncd " + folder + " || fail cd\n\"$@\"; exit $?";
   return {"/bin/sh", "-c", script, "sh"};
 }
 
@@ -220,9 +221,9 @@ ChildPlan make_plan(SandboxMethod method, const SandboxSpec& spec, int uid,
                     const PlanExtras& extras) {
   ChildPlan plan;
   const bool hidden_folder = spec.private_folder && method != SandboxMethod::RlimitsOnly;
-  plan.work_dir = hidden_folder              ? "/"
-                  : spec.private_folder      ? extras.host_folder
-                                             : spec.work_dir.string();
+  plan.work_dir = hidden_folder         ? "/"
+                  : spec.private_folder ? extras.host_folder
+                                        : spec.work_dir.string();
   plan.env = environment(spec, hidden_folder ? kPrivateFolder : plan.work_dir);
   plan.limits = spec.limits;
 #ifdef DGP_SANITIZED_BUILD

@@ -145,7 +145,8 @@ TEST_CASE("a result bundle round trips; a cut, padded or deep one is refused",
   RunResult quoted;
   quoted.outcomes = {{OutcomeStatus::Threw, std::nullopt, std::string(100, '[')}};
   CHECK(decode_result_bundle(encode_result_bundle(quoted, raw), 1).result == quoted);
-  const std::string deep = std::string(kMaxJsonDepth + 1, '[') + std::string(kMaxJsonDepth + 1, ']');
+  const std::string deep =
+      std::string(kMaxJsonDepth + 1, '[') + std::string(kMaxJsonDepth + 1, ']');
   std::string text = "DGPRES01";
   const std::uint64_t text_size = deep.size(), raw_size = 0;
   text.append(reinterpret_cast<const char*>(&text_size), 8).append(deep);

@@ -97,8 +97,8 @@ int disk_attack() {
   std::uint64_t written = 0;
   for (const char* dir : {".", "/tmp", "/dev/shm", "/var/tmp"}) {
     for (int k = 0; written < (std::uint64_t{1} << 30); ++k) {
-      const std::string name = std::string(dir) + "/fill-" + std::to_string(getpid()) + "-" +
-                               std::to_string(k);
+      const std::string name =
+          std::string(dir) + "/fill-" + std::to_string(getpid()) + "-" + std::to_string(k);
       FILE* file = std::fopen(name.c_str(), "wb");
       if (file == nullptr) break;
       const std::size_t n = std::fwrite(chunk.data(), 1, chunk.size(), file);
