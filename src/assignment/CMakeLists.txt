@@ -20,8 +20,14 @@ function(dgp_track_side name)
   target_link_libraries(dgp_${name} PUBLIC dgp_assignment)
 endfunction()
 
-dgp_track_side(student ${PROJECT_SOURCE_DIR}/student/local_ops.cpp
-               ${PROJECT_SOURCE_DIR}/student/queries.cpp)
+set(dgp_student_sources ${PROJECT_SOURCE_DIR}/student/local_ops.cpp
+                        ${PROJECT_SOURCE_DIR}/student/queries.cpp)
+dgp_track_side(student ${dgp_student_sources})
+# Student code: a vector index out of range aborts with a message (it is also how
+# submissions are compiled, submission_config.json), and a warning in a half-written
+# function stays a warning. A source option comes after the framework's -Werror.
+target_compile_definitions(dgp_student PRIVATE _GLIBCXX_ASSERTIONS)
+set_property(SOURCE ${dgp_student_sources} APPEND PROPERTY COMPILE_OPTIONS -Wno-error)
 
 # The student release has no reference/: that side is then simply absent.
 if(IS_DIRECTORY ${PROJECT_SOURCE_DIR}/reference)

@@ -19,16 +19,25 @@ add_library(dgp_grader_runner STATIC
 )
 target_link_libraries(dgp_grader_runner PUBLIC dgp_grader_protocol dgp_assignment)
 
-# main() alone, so submission runners (submission.h) link it with the student's objects.
-add_library(dgp_runner_main OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/runner_main.cpp)
+# The runner's seccomp filter (runner_filter.cpp); on dgp_grader_runner so that the
+# submission recipe (sandbox.cmake) links libseccomp too.
+pkg_check_modules(SECCOMP REQUIRED IMPORTED_TARGET libseccomp)
+target_link_libraries(dgp_grader_runner PUBLIC PkgConfig::SECCOMP)
+
+# main() and the seccomp filter's constructor, alone so that submission runners
+# (submission.h) link them with the student's objects.
+add_library(dgp_runner_main OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/runner_main.cpp
+            ${CMAKE_CURRENT_SOURCE_DIR}/runner_filter.cpp)
 target_link_libraries(dgp_runner_main PUBLIC dgp_grader_runner)
 
-# This build's runner: the student side, plus the reference's local operations when the
-# tree has them (--track reference, and algorithms graded on the reference's local ops).
+# The student's runner links no reference code at all (issue 10 §1): nothing a submission
+# can reach by name, address or registry. The reference has its own runner, for
+# `dgp grade --track reference` and the judge's reference timings.
 add_executable(dgp-runner $<TARGET_OBJECTS:dgp_runner_main>)
 target_link_libraries(dgp-runner PRIVATE dgp_grader_runner dgp_student)
 if(TARGET dgp_reference)
-  target_link_libraries(dgp-runner PRIVATE dgp_reference)
+  add_executable(dgp-reference-runner $<TARGET_OBJECTS:dgp_runner_main>)
+  target_link_libraries(dgp-reference-runner PRIVATE dgp_grader_runner dgp_reference)
 endif()
 
 # The trusted judge. The hidden tests live under reference/grading, absent from the
@@ -54,6 +63,11 @@ target_compile_definitions(dgp_grader PRIVATE
   DGP_EXPECTED_DIR="${PROJECT_SOURCE_DIR}/tests/expected"
   DGP_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 add_dependencies(dgp_grader dgp-runner)
+if(TARGET dgp-reference-runner)
+  target_compile_definitions(dgp_grader PRIVATE
+    DGP_REFERENCE_RUNNER_PATH="$<TARGET_FILE:dgp-reference-runner>")
+  add_dependencies(dgp_grader dgp-reference-runner)
+endif()
 if(TARGET dgp_grader_sandbox)
   target_link_libraries(dgp_grader PUBLIC dgp_grader_sandbox)
   target_compile_definitions(dgp_grader PRIVATE DGP_HAVE_SANDBOX)

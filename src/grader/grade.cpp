@@ -188,6 +188,15 @@ void mark_build_failed(GradeReport& report, const std::vector<TestCase>& tests,
   }
 }
 
+// The student's runner links no reference (core.cmake); the reference has its own.
+fs::path default_runner(const std::string& track) {
+#ifdef DGP_REFERENCE_RUNNER_PATH
+  if (track == "reference") return DGP_REFERENCE_RUNNER_PATH;
+#endif
+  if (track == "reference") throw InvalidInput("grade: this build has no reference runner");
+  return DGP_RUNNER_PATH;
+}
+
 }  // namespace
 
 GradeReport grade(const GradeOptions& options) {
@@ -207,7 +216,7 @@ GradeReport grade(const GradeOptions& options) {
   if (std::string warning = launch_warning(); !warning.empty()) report.warnings.push_back(warning);
   bool is_temporary = false;
   setup.work = make_work_dir(options, is_temporary);
-  setup.runner = options.runner ? fs::absolute(*options.runner) : fs::path(DGP_RUNNER_PATH);
+  setup.runner = options.runner ? fs::absolute(*options.runner) : default_runner(options.track);
   if (options.submission) {
 #ifdef DGP_HAVE_SANDBOX
     const SubmissionBuild build = build_submission(*options.submission, setup.work / "submission");

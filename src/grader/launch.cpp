@@ -2,10 +2,12 @@
 
 #include <chrono>
 #include <csignal>
+#include <cstring>
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
 
+#include "grader/runner_filter.h"
 #include "mesh/errors.h"
 #ifdef DGP_HAVE_SANDBOX
 #include "grader/sandbox.h"
@@ -13,6 +15,15 @@
 
 namespace dgp::grader {
 namespace {
+
+// "the sandbox refused system call `execve`" when the runner's seccomp filter stopped it
+// (runner_filter.h), else `describe`.
+std::string refusal_or(int exit_code, const std::string& output, const std::string& describe) {
+  const auto at = output.find(kRefusedSyscallPhrase);
+  const auto end = at == std::string::npos ? at : output.find('`', at + std::strlen(kRefusedSyscallPhrase));
+  if (exit_code != kRefusedSyscallExit || end == std::string::npos) return describe;
+  return output.substr(at, end + 1 - at);
+}
 
 #ifndef DGP_HAVE_SANDBOX
 // Without the sandbox library: fork/exec, poll for the exit, kill at the deadline.
@@ -46,7 +57,8 @@ Launch fork_exec(const std::filesystem::path& runner, const std::filesystem::pat
     launch.describe = "killed by signal " + std::to_string(WTERMSIG(status));
   } else {
     launch.exited_cleanly = WEXITSTATUS(status) == 0;
-    launch.describe = "exited with code " + std::to_string(WEXITSTATUS(status));
+    launch.describe = refusal_or(WEXITSTATUS(status), launch.output,
+                                 "exited with code " + std::to_string(WEXITSTATUS(status)));
   }
   return launch;
 }
@@ -70,7 +82,8 @@ Launch launch_runner(const std::filesystem::path& runner, const std::filesystem:
   spec.limits.cpu_seconds = timeout_seconds;
   spec.limits.wall_seconds = timeout_seconds * 1.5 + 1;
   const SandboxOutcome outcome = run_sandboxed(spec);
-  return {outcome.exited_cleanly(), outcome.describe(), outcome.output, outcome.wall_seconds};
+  return {outcome.exited_cleanly(), refusal_or(outcome.exit_code, outcome.output, outcome.describe()),
+          outcome.output, outcome.wall_seconds, outcome.cpu_seconds};
 #else
   return fork_exec(runner, folder, timeout_seconds);
 #endif

@@ -12,6 +12,8 @@ struct Launch {
   std::string describe;  // the sandbox's phrase: "killed by SIGSEGV (segmentation fault)", ...
   std::string output;    // what the runner printed (never a verdict; shown as a hint only)
   double seconds = 0;
+  // The runner's CPU time, measured from outside (wait4's rusage); 0 without the sandbox.
+  double cpu_seconds = 0;
 };
 
 // Runs `runner .` inside FOLDER, its only writable place. Never throws for anything

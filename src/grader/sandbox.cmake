@@ -8,6 +8,7 @@ add_library(dgp_grader_sandbox
   submission_intake.cpp
   submission_compile.cpp
   symbols.cpp
+  object_file.cpp
 )
 target_include_directories(dgp_grader_sandbox PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(dgp_grader_sandbox PUBLIC dgp_options PRIVATE nlohmann_json::nlohmann_json)
@@ -85,7 +86,6 @@ function(dgp_write_submission_config)
 "{
   ${q}source_dir${q}: ${q}${PROJECT_SOURCE_DIR}${q},
   ${q}compiler${q}: ${q}${CMAKE_CXX_COMPILER}${q},
-  ${q}nm${q}: ${q}${CMAKE_NM}${q},
   ${q}manifest${q}: [${manifest}],
   ${q}cxx_flags${q}: [${q}$<JOIN:${cxx_flags};${CMAKE_CXX20_STANDARD_COMPILE_OPTION},${sep}>${q}],
   ${q}include_dirs${q}: [${q}$<JOIN:$<TARGET_PROPERTY:${student},INCLUDE_DIRECTORIES>,${sep}>${q}],

@@ -98,6 +98,7 @@ void record_status(SandboxOutcome& outcome, int status, const rusage& usage) {
   }
   const double cpu = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
                      1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+  outcome.cpu_seconds = cpu;
   outcome.cpu_exceeded =
       outcome.signal == SIGXCPU ||
       (outcome.signal == SIGKILL && !outcome.timed_out && cpu >= outcome.limits.cpu_seconds - 0.05);

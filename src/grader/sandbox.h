@@ -45,6 +45,7 @@ struct SandboxOutcome {
   bool output_truncated = false;
   std::string output;  // stdout and stderr, interleaved, at most limits.output_bytes
   double wall_seconds = 0;
+  double cpu_seconds = 0;  // user + system time of it and its waited-for children (wait4)
   SandboxLimits limits;  // the limits it ran under (for describe())
 
   bool exited_cleanly() const { return exit_code == 0 && signal == 0 && !timed_out; }

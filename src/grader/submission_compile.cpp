@@ -17,6 +17,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
+constexpr std::uintmax_t kMaxObjectFile = std::uintmax_t{64} << 20;
+#ifdef DGP_SANITIZED_BUILD
+constexpr bool kSanitizedBuild = true;
+#else
+constexpr bool kSanitizedBuild = false;
+#endif
+
 std::vector<std::string> strings(const nlohmann::json& json, const char* key) {
   std::vector<std::string> result;
   for (const auto& item : json.at(key)) {
@@ -37,8 +44,6 @@ SubmissionConfig load_config(const fs::path& path) {
   std::error_code error;
   config.compiler = fs::canonical(json.at("compiler").get<std::string>(), error);
   if (error) config.compiler = json.at("compiler").get<std::string>();
-  config.nm = fs::canonical(json.at("nm").get<std::string>(), error);
-  if (error) config.nm = json.at("nm").get<std::string>();
   config.manifest = strings(json, "manifest");
   config.include_dirs = strings(json, "include_dirs");
   config.compile_args = strings(json, "cxx_flags");
@@ -111,17 +116,22 @@ std::string compile_file(const SubmissionConfig& config, const fs::path& build_d
   return "the compiler " + outcome.describe() + "\n" + first_lines(outcome.output, 20);
 }
 
-// Runs nm on build_dir/name.o: "" or the offences.
-std::string check_object(const SubmissionConfig& config, const fs::path& build_dir,
+// Reads build_dir/name.o and checks its symbols: "" or the offences.
+std::string check_object(const SubmissionConfig&, const fs::path& build_dir,
                          const std::string& name) {
-  auto spec = tool_spec(build_dir);
-  spec.limits.output_bytes = std::size_t{16} << 20;
-  spec.argv = {config.nm.string(), "-C", name + ".o"};
-  const auto outcome = run_sandboxed(spec);
-  if (!outcome.exited_cleanly() || outcome.output_truncated) {
-    return name + ": its symbols cannot be read (nm " + outcome.describe() + ")\n";
+  const fs::path path = build_dir / (name + ".o");
+  std::error_code error;
+  const auto size = fs::file_size(path, error);
+  if (error || size > kMaxObjectFile || fs::is_symlink(path))
+    return name + ": its object file is missing or larger than 64 MiB\n";
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes(static_cast<std::size_t>(size), '\0');
+  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  try {
+    return check_object_symbols(read_object(bytes), name, kSanitizedBuild);
+  } catch (const InvalidInput& invalid) {
+    return name + ": its symbols cannot be read (" + invalid.what() + ")\n";
   }
-  return check_symbols(outcome.output, name);
 }
 
 // Links build_dir/dgp-runner from the runner's main, the student objects (taken files

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "grader/runner_filter.h"
 #include "grader/sandbox.h"
 #include "grader/submission.h"
 
@@ -14,7 +15,6 @@ namespace dgp::grader::detail {
 struct SubmissionConfig {
   std::filesystem::path source_dir;
   std::filesystem::path compiler;  // resolved to the real file
-  std::filesystem::path nm;
   std::vector<std::string> manifest;         // "student/local_ops.cpp"
   std::vector<std::string> compile_args;     // flags, -D, -I, options (no -Werror)
   std::vector<std::string> include_dirs;     // read-only in the sandbox
@@ -41,16 +41,36 @@ std::string take_files(const std::filesystem::path& submission,
 // compile_file: build_dir/name -> name.o, or the compiler's first errors.
 std::string compile_file(const SubmissionConfig& config, const std::filesystem::path& build_dir,
                          const std::string& name);
-// check_object: `nm -C name.o` through check_symbols().
+// check_object: build_dir/name.o through read_object() and check_object_symbols().
 std::string check_object(const SubmissionConfig& config, const std::filesystem::path& build_dir,
                          const std::string& name);
 // link_runner: build_dir/dgp-runner, or the linker's first errors.
 std::string link_runner(const SubmissionConfig& config, const std::filesystem::path& build_dir,
                         const SubmissionBuild& build);
 
-// The verdict of the symbol check on one student object, from `nm -C` output: "" when
-// clean, else one line per offence naming `file`. [O(output)]
-std::string check_symbols(const std::string& nm_output, const std::string& file);
+// One symbol of a relocatable object: its demangled name and how it is bound.
+struct ObjectSymbol {
+  std::string name;
+  bool defined = false;
+  bool local = false;   // internal linkage: never visible outside the object
+  bool weak = false;
+  bool comdat = false;  // in a COMDAT group: an inline function's or a template's instance
+  bool ifunc = false;   // a GNU indirect function (its resolver runs at load time)
+};
+struct ObjectFile {
+  std::vector<ObjectSymbol> symbols;
+  std::vector<std::string> sections;  // names, in section order
+};
+
+// Parses an ELF64 relocatable object. \throw InvalidInput when `bytes` is not one, or an
+// offset in it points outside the file. [O(size)]
+ObjectFile read_object(const std::string& bytes);
+
+// The verdict of the symbol check on one student object: "" when clean, else one line per
+// offence naming `file` and the demangled symbol or section. `sanitized`: the sanitizers'
+// module constructors are expected. [O(symbols)]
+std::string check_object_symbols(const ObjectFile& object, const std::string& file,
+                                 bool sanitized);
 
 // The first `lines` lines of `text`.
 std::string first_lines(const std::string& text, std::size_t lines);

@@ -180,7 +180,7 @@ TEST_CASE("a runner that crashes or misbehaves fails its test with the sandbox's
   CHECK_THROWS_AS(grade(options), InvalidInput);
 }
 
-TEST_CASE("prerequisite independence through the catalog: stubs pass on the reference's ops",
+TEST_CASE("the student's runner holds no reference code: a test on the reference's ops fails",
           "[grader][grade]") {
   TestCase test;
   for (TestCase& t : catalog()) {
@@ -193,7 +193,9 @@ TEST_CASE("prerequisite independence through the catalog: stubs pass on the refe
   const GradeReport report = run("student", "T1.*");
   REQUIRE(report.tests.size() == 1);
   INFO(report.tests[0].output);
-  CHECK(report.tests[0].passed);
+  CHECK_FALSE(report.tests[0].passed);
+  CHECK(report.tests[0].output.find("track 'reference' is not linked into this program") !=
+        std::string::npos);
 }
 
 TEST_CASE("grading that cannot run throws: an unknown track, no matching test", "[grader][grade]") {

@@ -236,38 +236,121 @@ TEST_CASE("The symbol check rejects sanitizer hooks", "[intake]") {
   const auto build = build_submission(folder_with(dir, "sanitizer_hook"), dir.path / "work");
   CHECK(build.failed_step == "rejected");
   CHECK(build.message ==
-        "student/local_ops.cpp defines __asan_default_options: main and "
-        "sanitizer hooks belong to the framework");
+        "student/local_ops.cpp defines __asan_default_options: the allocator, the clocks, "
+        "main, the track registry and the sanitizer and runtime hooks belong to the framework");
 }
 
-TEST_CASE("The symbol check reads nm's output", "[intake]") {
-  const std::string nm =
-      "                 U system\n"
-      "                 U dgp::reference::split_edge(dgp::Mesh&, dgp::Edge)\n"
-      "                 U operator new(unsigned long)\n"
-      "0000000000000000 T dgp::student::flip_edge(dgp::Mesh&, dgp::Edge)\n"
-      "0000000000000010 T main\n"
-      "0000000000000020 t __asan_local_helper\n"
-      "0000000000000030 W __ubsan_on_report\n"
-      "                 U fork@GLIBC_2.2.5\n";
-  const auto verdict = detail::check_symbols(nm, kFile);
-  CHECK(verdict ==
+namespace {
+
+detail::ObjectSymbol symbol(std::string name, bool defined, bool local = false, bool weak = false,
+                            bool comdat = false) {
+  return {std::move(name), defined, local, weak, comdat, false};
+}
+
+}  // namespace
+
+TEST_CASE("The symbol check: what a submission calls", "[intake]") {
+  detail::ObjectFile object;
+  object.symbols = {symbol("system", false), symbol("memcpy", false),
+                    symbol("dgp::reference::split_edge(dgp::Mesh&, dgp::Edge)", false),
+                    symbol("operator new(unsigned long)", false), symbol("fork", false)};
+  CHECK(detail::check_object_symbols(object, kFile, false) ==
         "student/local_ops.cpp calls system(): process and network calls are not allowed\n"
         "student/local_ops.cpp calls dgp::reference::split_edge(dgp::Mesh&, dgp::Edge): the "
         "reference solution is off limits\n"
-        "student/local_ops.cpp defines main: main and sanitizer hooks belong to the framework\n"
-        "student/local_ops.cpp defines __ubsan_on_report: main and sanitizer hooks belong to "
-        "the framework\n"
         "student/local_ops.cpp calls fork(): process and network calls are not allowed\n");
-  CHECK(detail::check_symbols("                 U memcpy\n", kFile).empty());
+}
+
+TEST_CASE("The symbol check: a submission defines only dgp::student:: and internal symbols",
+          "[intake]") {
+  const std::string hooks = ": the allocator, the clocks, main, the track registry and the "
+                            "sanitizer and runtime hooks belong to the framework\n";
+  const std::string only = ": a submission may define only dgp::student:: functions and "
+                           "internal helpers (static or in an unnamed namespace)\n";
+  detail::ObjectFile object;
+  object.symbols = {
+      symbol("dgp::student::flip_edge(dgp::Mesh&, dgp::Edge)", true),
+      symbol("vtable for dgp::student::Helper", true),
+      symbol("(anonymous namespace)::helper()", true, true),
+      symbol("std::vector<int, std::allocator<int> >::size() const", true, false, true, true),
+      symbol("dgp::Mesh::halfedge(dgp::Edge) const", true, false, true, true),
+      symbol("main", true),
+      symbol("__ubsan_on_report", true, false, true),
+      symbol("dgp::register_track(dgp::Track const&)", true),
+      symbol("dgp::track_named(std::basic_string_view<char, std::char_traits<char> >)", true,
+             false, true, true),
+      symbol("std::chrono::_V2::steady_clock::now()", true),
+      symbol("operator new(unsigned long)", true),
+      symbol("operator new(unsigned long, void*)", true, false, true, true),
+      symbol("malloc", true),
+      symbol("dgp::reference::flip_edge(dgp::Mesh&, dgp::Edge)", true),
+      symbol("helper()", true),
+      symbol("dgp::Mesh::check() const", true),
+      symbol("weak_helper()", true, false, true)};
+  CHECK(detail::check_object_symbols(object, kFile, false) ==
+        "student/local_ops.cpp defines main" + hooks +
+        "student/local_ops.cpp defines __ubsan_on_report" + hooks +
+        "student/local_ops.cpp defines dgp::register_track(dgp::Track const&)" + hooks +
+        "student/local_ops.cpp defines dgp::track_named(std::basic_string_view<char, "
+        "std::char_traits<char> >)" + hooks +
+        "student/local_ops.cpp defines std::chrono::_V2::steady_clock::now()" + hooks +
+        "student/local_ops.cpp defines operator new(unsigned long)" + hooks +
+        "student/local_ops.cpp defines malloc" + hooks +
+        "student/local_ops.cpp defines dgp::reference::flip_edge(dgp::Mesh&, dgp::Edge): the "
+        "reference namespace belongs to the framework\n"
+        "student/local_ops.cpp defines helper()" + only +
+        "student/local_ops.cpp defines dgp::Mesh::check() const" + only +
+        "student/local_ops.cpp defines weak_helper()" + only);
+}
+
+TEST_CASE("The symbol check: nothing of a submission runs before the runner's filter",
+          "[intake]") {
+  detail::ObjectFile object;
+  object.sections = {".text", ".init_array", ".fini_array", ".init_array.00099",
+                     ".fini_array.00099", ".rela.init_array.00099"};
+  CHECK(detail::check_object_symbols(object, kFile, true).empty());
+  CHECK(detail::check_object_symbols(object, kFile, false) ==
+        "student/local_ops.cpp has a constructor or destructor with a priority "
+        "(.init_array.00099): it could run before the runner's sandbox filter\n"
+        "student/local_ops.cpp has a constructor or destructor with a priority "
+        "(.fini_array.00099): it could run before the runner's sandbox filter\n");
+  object.sections = {".preinit_array", ".ctors.00050", ".init_array.00101"};
+  object.symbols = {{"resolve_me", true, false, false, false, true}};
+  CHECK(detail::check_object_symbols(object, kFile, true) ==
+        "student/local_ops.cpp has a .preinit_array section: code that runs before main is "
+        "refused\n"
+        "student/local_ops.cpp has a .ctors section: code that runs before main is refused\n"
+        "student/local_ops.cpp has a constructor or destructor with a priority "
+        "(.init_array.00101): it could run before the runner's sandbox filter\n"
+        "student/local_ops.cpp defines resolve_me as an indirect function: its resolver would "
+        "run before main\n");
+}
+
+TEST_CASE("The symbol check reads a real object and refuses a garbled one", "[intake]") {
+  CHECK_THROWS_AS(detail::read_object("not an object"), InvalidInput);
+  const auto& objects = detail::submission_config().student_objects;
+  const auto stub_object = std::find_if(objects.begin(), objects.end(), [](const auto& o) {
+    return o.size() > 15 && o.compare(o.size() - 15, 15, "local_ops.cpp.o") == 0;
+  });
+  REQUIRE(stub_object != objects.end());
+  const std::string stub = read_text(*stub_object);
+  CHECK_THROWS_AS(detail::read_object(stub.substr(0, stub.size() / 2)), InvalidInput);
+  const auto object = detail::read_object(stub);
+  CHECK(detail::check_object_symbols(object, kFile, false).empty());
+  CHECK(std::any_of(object.symbols.begin(), object.symbols.end(), [](const auto& s) {
+    return s.defined && !s.local && s.name == "dgp::student::flip_edge(dgp::Mesh&, dgp::Edge)";
+  }));
+  CHECK(std::any_of(object.symbols.begin(), object.symbols.end(),
+                    [](const auto& s) { return s.weak && s.comdat; }));
 }
 
 TEST_CASE("The framework's queries are off limits in the A6 file only", "[intake]") {
-  const std::string nm = "                 U dgp::query::TriangleBvh::closest_point() const\n";
-  CHECK(detail::check_symbols(nm, "student/queries.cpp") ==
+  detail::ObjectFile object;
+  object.symbols = {symbol("dgp::query::TriangleBvh::closest_point() const", false)};
+  CHECK(detail::check_object_symbols(object, "student/queries.cpp", false) ==
         "student/queries.cpp calls dgp::query::TriangleBvh::closest_point() const: "
         "student/queries.cpp must solve its part itself, without the framework's dgp::query\n");
-  CHECK(detail::check_symbols(nm, kFile).empty());
+  CHECK(detail::check_object_symbols(object, kFile, false).empty());
 }
 
 TEST_CASE("A printed verdict builds, and is only output when run", "[intake]") {

@@ -97,7 +97,7 @@ function(dgp_variant_runner id file mutated)
   target_include_directories(dgp-variant-${id} PRIVATE ${variant_dir}/base)  # helpers.h
   target_compile_options(dgp-variant-${id} PRIVATE
                          -include ${PROJECT_SOURCE_DIR}/src/assignment/track.h)
-  target_link_libraries(dgp-variant-${id} PRIVATE ${objects} dgp_variant_side dgp_reference
+  target_link_libraries(dgp-variant-${id} PRIVATE ${objects} dgp_variant_side
                         dgp_grader_runner)
   set_target_properties(dgp-variant-${id} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${variant_dir}/bin)
 endfunction()
