@@ -31,3 +31,12 @@ foreach(method unshare rlimits)
   set_tests_properties("sandbox_test: DGP_SANDBOX=${method} picks the weaker method"
                        PROPERTIES ENVIRONMENT "DGP_SANDBOX=${method}")
 endforeach()
+
+# Hostile submissions graded end to end (tests/grader/hostile/submissions).
+if(TARGET dgp_grader)
+  dgp_add_test(hostile_grade_test ${CMAKE_CURRENT_SOURCE_DIR}/hostile_grade_test.cpp)
+  target_link_libraries(hostile_grade_test PRIVATE dgp_grader dgp_grader_sandbox)
+  target_compile_definitions(hostile_grade_test PRIVATE
+    DGP_HOSTILE_DIR="$<TARGET_FILE_DIR:dgp_hostile_crash>")
+  add_dependencies(hostile_grade_test dgp-runner)
+endif()
