@@ -131,3 +131,18 @@ TEST_CASE("the runner's filter lets threads run", "[hostile][grade]") {
   REQUIRE_FALSE(report.build_failed);
   check_all_failed(report, "not implemented", "flip_edge is not implemented yet");
 }
+
+TEST_CASE("student code: warnings are not errors, and vector indices are checked",
+          "[hostile][grade]") {
+  TempDir dir;
+  SECTION("a variable set but not used builds") {
+    const GradeReport report = grade_hostile(dir, "unused_variable");
+    INFO(report.build_output);
+    CHECK_FALSE(report.build_failed);
+  }
+  SECTION("an index past the end aborts with the library's message") {
+    const GradeReport report = grade_hostile(dir, "vector_off_by_one");
+    REQUIRE_FALSE(report.build_failed);
+    check_all_failed(report, "killed by SIGABRT (aborted)", "__n < this->size()");
+  }
+}
