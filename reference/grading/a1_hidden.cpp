@@ -30,26 +30,37 @@ void add_core(std::vector<TestCase>& tests) {
                       O::Flip, 2, kNefertiti, {{O::Flip, 1}}, 500)));
   tests.push_back(hidden(
       sequence("A1.split.random_torus_quads", "A1", "split_edge: 200 random splits on a quad torus",
-               O::Split, 3, jittered_by_seed([] { return torus(8, 6); }), {{O::Split, 1}}, 200)));
+               O::Split, 2, jittered_by_seed([] { return torus(8, 6); }), {{O::Split, 1}}, 200)));
   tests.push_back(
       hidden(sequence("A1.split.random_scene", "A1", "split_edge: 500 random splits on a scan",
-                      O::Split, 3, kNefertiti, {{O::Split, 1}}, 500)));
+                      O::Split, 2, kNefertiti, {{O::Split, 1}}, 500)));
   tests.push_back(hidden(single(
       "A1.collapse.quads", "A1", "collapse_edge: an edge between two quads", O::Collapse, K::Easy,
       2, jittered_by_seed([] { return torus(8, 6); }), on_edge(O::Collapse, any_edge))));
   tests.push_back(hidden(
       sequence("A1.collapse.random_scene", "A1", "collapse_edge: 300 random collapses on a scan",
-               O::Collapse, 3, kNefertiti, {{O::Collapse, 1}}, 300),
+               O::Collapse, 2, kNefertiti, {{O::Collapse, 1}}, 300),
       Visibility::AfterDueDate));
   tests.push_back(hidden(sequence(
       "A1.triangulate.random_scene", "A1", "triangulate_face: 60 random faces of a polygon mesh",
-      O::Triangulate, 2, fixed([] { return scene("double-torus-example.off"); }),
+      O::Triangulate, 1, fixed([] { return scene("double-torus-example.off"); }),
       {{O::Triangulate, 1}}, 60)));
   tests.push_back(hidden(sequence("A1.mixed.random_cow", "A1",
                                   "flips, splits and collapses: 2000 random operations on the cow",
                                   O::Collapse, 2, fixed([] { return scene("cow.off"); }),
                                   {{O::Flip, 1}, {O::Split, 1}, {O::Collapse, 1}}, 2000),
                          Visibility::AfterDueDate, 20));
+  // Cost (issue 10 §4): an operation that scans the whole mesh loses these points. Timed
+  // by the judge against the reference (timing.h), so it needs the reference's runner.
+  TestCase cost = hidden(
+      sequence("A1.cost.random_large_grid", "A1",
+               "flip_edge and split_edge: 2000 random operations on a 45k-face grid, in at "
+               "most 1.5 times the reference's CPU time",
+               O::Flip, 4, jittered_by_seed([] { return grid(150, 150); }),
+               {{O::Flip, 1}, {O::Split, 1}}, 2000),
+      Visibility::Hidden, 60);
+  cost.cost_factor = 1.5;
+  tests.push_back(std::move(cost));
 }
 
 void add_extra(std::vector<TestCase>& tests) {

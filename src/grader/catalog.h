@@ -55,7 +55,12 @@ struct TestCase {
   // A6: the queries asked; when set, the test is a query test (judge_queries) and `op`,
   // `make_operations` and `random` are unused. Reference-free, like make_mesh.
   std::function<std::vector<QueryItem>(const Mesh& input, std::uint64_t seed)> make_queries;
-  double min_speedup = 10;  // A6 timing: naive time / BVH time at least this
+  // A6 speed-up, when > 0: naive over BVH CPU time per query at least this, measured by
+  // the judge (timing.h); make_queries gives the naive queries.
+  double min_speedup = 0;
+  // A1 cost, when > 0: the operations' CPU time at most this many times the reference's,
+  // both measured by the judge (timing.h). Needs the reference's runner.
+  double cost_factor = 0;
 };
 
 // Every test of this build: A1's visible tests, the hidden ones when the build has them

@@ -170,16 +170,13 @@ void add_mesh_and_bvh(std::vector<TestCase>& tests) {
                              K::Random, 5, kSphere3, [](const Mesh& mesh, std::uint64_t seed) {
                                return mesh_point_queries(QueryKind::Bvh, mesh, seed, 300);
                              }));
-  // The one figure measured in the untrusted runner: a performance check, so faking it
-  // gains these points only. Both loops run in the same process, so the ratio does not
-  // depend on the machine's speed.
+  // Timed by the judge from outside (timing.h): these naive queries in one run, as many
+  // BVH queries per naive one as timing.cpp asks in another, the BVH built there.
   TestCase timing =
       query_test("A6.bvh.timing_ratio",
                  "closest_point_bvh is 10 times as fast as the naive query (icosphere 5)", K::Easy,
-                 4, fixed([] { return icosphere(5); }), [](const Mesh&, std::uint64_t) {
-                   QueryItem q{QueryKind::Timing};
-                   q.count = 40;
-                   return std::vector<QueryItem>{q};
+                 4, fixed([] { return icosphere(5); }), [](const Mesh& mesh, std::uint64_t seed) {
+                   return mesh_point_queries(QueryKind::Mesh, mesh, seed, 40);
                  });
   timing.timeout_seconds = 30;
   timing.min_speedup = 10;

@@ -54,6 +54,7 @@ add_library(dgp_grader STATIC
   ${CMAKE_CURRENT_SOURCE_DIR}/judge_bvh.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/expected.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/launch.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/timing.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/grade.cpp
 )
 target_link_libraries(dgp_grader PUBLIC dgp_grader_protocol dgp_grader_runner

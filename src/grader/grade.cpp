@@ -13,6 +13,7 @@
 #include "grader/judge.h"
 #include "grader/launch.h"
 #include "grader/raw_dump.h"
+#include "grader/timing.h"
 #include "mesh/errors.h"
 #include "mesh/io.h"
 #ifdef DGP_HAVE_SANDBOX
@@ -68,7 +69,9 @@ Verdict run_and_judge(const TestCase& test, const Setup& setup, const fs::path& 
     return {false, "garbled result",
             std::string("the runner's result cannot be read: ") + error.what()};
   }
-  return judge_local_ops(test, input, expected, run, yours);
+  const Verdict verdict = judge_local_ops(test, input, expected, run, yours);
+  if (!verdict.passed || test.cost_factor <= 0) return verdict;
+  return judge_cost(test, read_task(folder / "task.json"), folder, launch.cpu_seconds);
 }
 
 // A local-operations test: expected results (computed or from files), task, run, judge.
@@ -76,7 +79,9 @@ Verdict run_and_judge_ops(const TestCase& test, const Setup& setup, const fs::pa
                           const Mesh& input) {
   const Expected expected = setup.from_files ? load_expected(test, input, setup.expected_dir)
                                              : compute_expected(test, input);
-  write_task(make_task(test, input, expected.operations, setup.track), folder / "task.json");
+  Task task = make_task(test, input, expected.operations, setup.track);
+  task.checked = test.cost_factor <= 0;  // a cost test times the operations alone
+  write_task(task, folder / "task.json");
   return run_and_judge(test, setup, folder, input, expected);
 }
 
@@ -107,8 +112,11 @@ TestResult grade_one(const TestCase& test, const Setup& setup, const fs::path& f
   fs::create_directories(folder);
   write_mesh(make_input(test), (folder / "input.obj").string());
   const Mesh input = read_mesh((folder / "input.obj").string()).mesh;  // what the runner reads
-  const Verdict verdict = test.make_queries ? run_and_judge_queries(test, setup, folder, input)
-                                            : run_and_judge_ops(test, setup, folder, input);
+  const Verdict verdict =
+      test.make_queries ? (test.min_speedup > 0
+                               ? run_and_judge_speedup(test, setup.runner, setup.track, folder, input)
+                               : run_and_judge_queries(test, setup, folder, input))
+                        : run_and_judge_ops(test, setup, folder, input);
   result.passed = verdict.passed;
   result.score = verdict.passed ? test.points : 0;
   result.reason = verdict.passed ? "passed" : verdict.reason;

@@ -84,9 +84,12 @@ void add_parents(std::vector<std::string>& args, const fs::path& path, std::set<
 // setpriv drops to the sandbox uid inside: RLIMIT_NPROC only bites for a uid that is not
 // root, and a user namespace would still map the processes to root outside.
 std::vector<std::string> bwrap_args(const SandboxSpec& spec, int uid) {
-  std::vector<std::string> args = {"/usr/bin/bwrap", "--die-with-parent",   "--new-session",
-                                   "--unshare-ipc",  "--unshare-pid",       "--unshare-net",
-                                   "--unshare-uts",  "--unshare-cgroup-try"};
+  // --as-pid-1: bwrap's own pid 1 would exit unreaped, losing the command's CPU time from
+  // the caller's wait4 (timing.h); the shell below is pid 1 instead, as with unshare.
+  std::vector<std::string> args = {"/usr/bin/bwrap",      "--die-with-parent", "--new-session",
+                                   "--unshare-ipc",       "--unshare-pid",     "--as-pid-1",
+                                   "--unshare-net",       "--unshare-uts",
+                                   "--unshare-cgroup-try"};
   if (uid >= 0) {
     args.insert(args.end(),
                 {"--cap-add", "CAP_SETUID", "--cap-add", "CAP_SETGID", "--cap-add", "CAP_SETPCAP"});
@@ -186,7 +189,7 @@ ChildPlan make_plan(SandboxMethod method, const SandboxSpec& spec, int uid) {
     plan.uid = uid;
     plan.limit_processes = uid >= 0;
   }
-  if (method == SandboxMethod::Unshare) {
+  if (method != SandboxMethod::RlimitsOnly) {
     // The first process in a pid namespace ignores signals it has no handler for (even
     // SIGXCPU and abort()'s SIGABRT), so a shell is that process and the command its child;
     // like bwrap, it reports a signal as 128 + its number.

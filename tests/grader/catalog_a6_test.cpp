@@ -183,3 +183,26 @@ TEST_CASE("A6 judge: one wrong answer is caught by each kind", "[grader][A6][jud
 }
 
 }  // namespace dgp::grader
+
+namespace dgp::grader {
+
+TEST_CASE("A6 timing: the judge times naive and BVH runs itself", "[grader][A6][grade]") {
+  TestCase strict = select_tests("A6.bvh.timing_ratio").at(0);
+  strict.id = "T6.bvh.timing_unreachable";
+  strict.assignment = "T6";
+  strict.min_speedup = 1e9;  // no BVH is that fast: the figure shows in the message
+  register_test(strict);
+  GradeOptions options;
+  options.only = "T6.*";
+  options.track = "reference";
+  const GradeReport report = grade(options);
+  REQUIRE(report.tests.size() == 1);
+  const TestResult& test = report.tests[0];
+  INFO(test.output);
+  CHECK(test.reason == "too slow");
+  CHECK(test.output.find("times as fast as closest_point_on_mesh per query, expected at least") !=
+        std::string::npos);
+  CHECK(test.output.find("(CPU time measured by the judge: 40 naive queries") != std::string::npos);
+}
+
+}  // namespace dgp::grader

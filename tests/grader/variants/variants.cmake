@@ -86,3 +86,18 @@ dgp_variant(collapse_face_boundary FILE collapse_face.cpp ONLY "A1x.collapse_fac
   FIND [[    if (ring.corners[i].is_boundary()) return false;
 ]] REPLACE ""
   WHAT "collapse_face that accepts a corner on the boundary")
+
+dgp_variant(bvh_never_prunes FILE queries_bvh.cpp ONLY "A6.bvh.timing_ratio"
+  FIND [[    if (box_distance(p, node) > best.distance) continue;  // nothing in it can be closer
+]] REPLACE ""
+  WHAT "closest_point_bvh that never prunes a node (right answers, naive speed)")
+
+dgp_variant(flip_scans_vertices FILE flip.cpp ONLY "A1.cost.*"
+  FIND [[  if (a.halfedge() == h) a.set_halfedge(tn);
+  if (b.halfedge() == t) b.set_halfedge(hn);
+]] REPLACE [[  for (Vertex v : mesh.vertices()) {  // finds a and b by scanning the whole mesh
+    if (v == a && v.halfedge() == h) v.set_halfedge(tn);
+    if (v == b && v.halfedge() == t) v.set_halfedge(hn);
+  }
+]]
+  WHAT "flip that finds the vertices to fix by scanning every vertex (O(V) per flip)")
