@@ -14,6 +14,7 @@
 #include "grader/judge.h"
 #include "grader/launch.h"
 #include "grader/raw_dump.h"
+#include "grader/timing.h"
 #include "mesh/errors.h"
 #include "mesh/io.h"
 #ifdef DGP_HAVE_SANDBOX
@@ -53,21 +54,14 @@ std::string output_tail(const std::string& output) {
   return tail;
 }
 
-// What a correct runner can send for a test on `input` with `items` operations or queries,
-// with a wide margin: a real result is kilobytes. The raw dump takes 28 to 32 bytes per
-// element and each operation adds a few elements; a BVH node and an outcome are far
-// below their allowance. Anything larger is refused unread.
-std::size_t result_limit(const Mesh& input, std::size_t items) {
-  const std::size_t elements = input.vertex_slots() + input.edge_slots() + input.face_slots();
-  return (std::size_t{1} << 20) + 256 * elements + (std::size_t{16} << 10) * items;
-}
-
 // Launches the runner on a prepared folder and decodes the bundle it sent, or says why
 // there is nothing to judge (the runner failed, or its result is refused).
 std::optional<Verdict> receive(const TestCase& test, const Setup& setup, const fs::path& folder,
-                               const Mesh& input, std::size_t items, ResultBundle& bundle) {
-  const std::size_t limit = result_limit(input, items);
+                               const Mesh& input, std::size_t items, ResultBundle& bundle,
+                               double* cpu_seconds = nullptr) {
+  const std::size_t limit = result_bundle_limit(input, items);
   const Launch launch = launch_runner(setup.runner, folder, test.timeout_seconds, limit);
+  if (cpu_seconds) *cpu_seconds = launch.cpu_seconds;
   if (launch.result_too_large) {
     return Verdict{false, "result too large",
                    "the runner's result is larger than the " + std::to_string(limit >> 10) +
@@ -90,7 +84,9 @@ std::optional<Verdict> receive(const TestCase& test, const Setup& setup, const f
 Verdict run_and_judge(const TestCase& test, const Setup& setup, const fs::path& folder,
                       const Mesh& input, const Expected& expected) {
   ResultBundle bundle;
-  if (auto failed = receive(test, setup, folder, input, expected.operations.size(), bundle))
+  double cpu_seconds = 0;
+  if (auto failed =
+          receive(test, setup, folder, input, expected.operations.size(), bundle, &cpu_seconds))
     return *failed;
   Mesh yours;
   try {
@@ -99,7 +95,9 @@ Verdict run_and_judge(const TestCase& test, const Setup& setup, const fs::path& 
     return {false, "garbled result",
             std::string("the runner's result cannot be read: ") + error.what()};
   }
-  return judge_local_ops(test, input, expected, bundle.result, yours);
+  const Verdict verdict = judge_local_ops(test, input, expected, bundle.result, yours);
+  if (!verdict.passed || test.cost_factor <= 0) return verdict;
+  return judge_cost(test, read_task(folder / "task.json"), folder, cpu_seconds);
 }
 
 // A local-operations test: expected results (computed or from files), task, run, judge.
@@ -107,7 +105,9 @@ Verdict run_and_judge_ops(const TestCase& test, const Setup& setup, const fs::pa
                           const Mesh& input) {
   const Expected expected = setup.from_files ? load_expected(test, input, setup.expected_dir)
                                              : compute_expected(test, input);
-  write_task(make_task(test, input, expected.operations, setup.track), folder / "task.json");
+  Task task = make_task(test, input, expected.operations, setup.track);
+  task.checked = test.cost_factor <= 0;  // a cost test times the operations alone
+  write_task(task, folder / "task.json");
   return run_and_judge(test, setup, folder, input, expected);
 }
 
@@ -130,8 +130,11 @@ TestResult grade_one(const TestCase& test, const Setup& setup, const fs::path& f
   fs::create_directories(folder);
   write_mesh(make_input(test), (folder / "input.obj").string());
   const Mesh input = read_mesh((folder / "input.obj").string()).mesh;  // what the runner reads
-  const Verdict verdict = test.make_queries ? run_and_judge_queries(test, setup, folder, input)
-                                            : run_and_judge_ops(test, setup, folder, input);
+  const Verdict verdict =
+      test.make_queries ? (test.min_speedup > 0
+                               ? run_and_judge_speedup(test, setup.runner, setup.track, folder, input)
+                               : run_and_judge_queries(test, setup, folder, input))
+                        : run_and_judge_ops(test, setup, folder, input);
   result.passed = verdict.passed;
   result.score = verdict.passed ? test.points : 0;
   result.reason = verdict.passed ? "passed" : verdict.reason;
@@ -229,6 +232,15 @@ void mark_build_failed(GradeReport& report, const std::vector<TestCase>& tests,
   }
 }
 
+// The student's runner links no reference (core.cmake); the reference has its own.
+fs::path default_runner(const std::string& track) {
+#ifdef DGP_REFERENCE_RUNNER_PATH
+  if (track == "reference") return DGP_REFERENCE_RUNNER_PATH;
+#endif
+  if (track == "reference") throw InvalidInput("grade: this build has no reference runner");
+  return DGP_RUNNER_PATH;
+}
+
 }  // namespace
 
 GradeReport grade(const GradeOptions& options) {
@@ -248,7 +260,7 @@ GradeReport grade(const GradeOptions& options) {
   if (std::string warning = launch_warning(); !warning.empty()) report.warnings.push_back(warning);
   const WorkDir work(options);
   setup.work = work.path();
-  setup.runner = options.runner ? fs::absolute(*options.runner) : fs::path(DGP_RUNNER_PATH);
+  setup.runner = options.runner ? fs::absolute(*options.runner) : default_runner(options.track);
   if (options.submission) {
 #ifdef DGP_HAVE_SANDBOX
     const SubmissionBuild build = build_submission(*options.submission, setup.work / "submission");

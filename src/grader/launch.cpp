@@ -4,12 +4,14 @@
 #include <cerrno>
 #include <chrono>
 #include <csignal>
+#include <cstring>
 #include <fcntl.h>
 #include <poll.h>
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
 
+#include "grader/runner_filter.h"
 #include "mesh/errors.h"
 #ifdef DGP_HAVE_SANDBOX
 #include "grader/sandbox.h"
@@ -17,6 +19,15 @@
 
 namespace dgp::grader {
 namespace {
+
+// "the sandbox refused system call `execve`" when the runner's seccomp filter stopped it
+// (runner_filter.h), else `describe`.
+std::string refusal_or(int exit_code, const std::string& output, const std::string& describe) {
+  const auto at = output.find(kRefusedSyscallPhrase);
+  const auto end = at == std::string::npos ? at : output.find('`', at + std::strlen(kRefusedSyscallPhrase));
+  if (exit_code != kRefusedSyscallExit || end == std::string::npos) return describe;
+  return output.substr(at, end + 1 - at);
+}
 
 #ifndef DGP_HAVE_SANDBOX
 // Reads the result pipe until it closes, the deadline passes or the limit is exceeded.
@@ -77,7 +88,8 @@ Launch fork_exec(const std::filesystem::path& runner, const std::filesystem::pat
     launch.describe = "killed by signal " + std::to_string(WTERMSIG(status));
   } else {
     launch.exited_cleanly = WEXITSTATUS(status) == 0;
-    launch.describe = "exited with code " + std::to_string(WEXITSTATUS(status));
+    launch.describe = refusal_or(WEXITSTATUS(status), launch.output,
+                                 "exited with code " + std::to_string(WEXITSTATUS(status)));
   }
   return launch;
 }
@@ -107,8 +119,13 @@ Launch launch_runner(const std::filesystem::path& runner, const std::filesystem:
   // The inputs are kilobytes and a result is sent, not written: a few files' room.
   spec.limits.disk_bytes = std::size_t{64} << 20;
   const SandboxOutcome outcome = run_sandboxed(spec);
-  Launch launch{outcome.exited_cleanly(), outcome.describe(),       outcome.output,
-                outcome.result,           outcome.result_too_large, outcome.wall_seconds};
+  Launch launch{outcome.exited_cleanly(),
+                refusal_or(outcome.exit_code, outcome.output, outcome.describe()),
+                outcome.output,
+                outcome.result,
+                outcome.result_too_large,
+                outcome.wall_seconds,
+                outcome.cpu_seconds};
   return launch;
 #else
   return fork_exec(runner, folder, timeout_seconds, result_bytes);

@@ -17,6 +17,8 @@ struct Launch {
   std::string result;    // the result bundle it sent (protocol.h), at most the limit
   bool result_too_large = false;  // it sent more than the limit: refused whole
   double seconds = 0;
+  // The runner's CPU time, measured from outside (wait4's rusage); 0 without the sandbox.
+  double cpu_seconds = 0;
 };
 
 // Runs `runner . --result-fd 3` on a private copy of FOLDER's files (the judge's inputs),

@@ -1,5 +1,7 @@
 #include "grader/protocol.h"
 
+#include "mesh/mesh.h"
+
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -336,6 +338,11 @@ ResultBundle decode_result_bundle(std::string_view bytes, std::size_t max_outcom
   bundle.result = result_from_json(parse_json_text(text, name), max_outcomes, name);
   bundle.raw_dump = std::string(rest);
   return bundle;
+}
+
+std::size_t result_bundle_limit(const Mesh& input, std::size_t items) {
+  const std::size_t elements = input.vertex_slots() + input.edge_slots() + input.face_slots();
+  return (std::size_t{1} << 20) + 256 * elements + (std::size_t{16} << 10) * items;
 }
 
 }  // namespace dgp::grader

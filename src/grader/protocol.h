@@ -20,6 +20,10 @@
 
 #include "mesh/handles.h"
 
+namespace dgp {
+class Mesh;
+}
+
 namespace dgp::grader {
 
 // The A1 local operations a task can ask for, in the order of track.h.
@@ -154,5 +158,11 @@ struct ResultBundle {
 // must add up exactly. \throw IOError naming `name` and the first problem.
 ResultBundle decode_result_bundle(std::string_view bytes, std::size_t max_outcomes,
                                   const std::string& name = "the runner's result");
+
+// What a correct runner can send for a test on `input` with `items` operations or queries,
+// with a wide margin: a real result is kilobytes. The raw dump takes 28 to 32 bytes per
+// element and each operation adds a few elements; a BVH node and an outcome are far
+// below their allowance. Anything larger is refused unread.
+std::size_t result_bundle_limit(const Mesh& input, std::size_t items);
 
 }  // namespace dgp::grader

@@ -69,6 +69,7 @@ struct SandboxOutcome {
   std::string result;  // what came through the result pipe (SandboxSpec::result_bytes)
   bool result_too_large = false;
   double wall_seconds = 0;
+  double cpu_seconds = 0;  // user + system time of it and its waited-for children (wait4)
   SandboxLimits limits;  // the limits it ran under (for describe())
 
   bool exited_cleanly() const { return exit_code == 0 && signal == 0 && !timed_out; }

@@ -55,3 +55,12 @@ if(TARGET dgp_grader AND TARGET dgp_grader_batch AND TARGET dgp_reference)
     DGP_HOSTILE_DIR="$<TARGET_FILE_DIR:dgp_hostile_crash>" DGP_RUNNER_PATH="$<TARGET_FILE:dgp-runner>")
   add_dependencies(grade_hostile_test ${dgp_result_attack_targets} dgp-runner)
 endif()
+
+# Hostile submissions graded end to end (tests/grader/hostile/submissions).
+if(TARGET dgp_grader)
+  dgp_add_test(hostile_grade_test ${CMAKE_CURRENT_SOURCE_DIR}/hostile_grade_test.cpp)
+  target_link_libraries(hostile_grade_test PRIVATE dgp_grader dgp_grader_sandbox)
+  target_compile_definitions(hostile_grade_test PRIVATE
+    DGP_HOSTILE_DIR="$<TARGET_FILE_DIR:dgp_hostile_crash>")
+  add_dependencies(hostile_grade_test dgp-runner)
+endif()
