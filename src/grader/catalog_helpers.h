@@ -10,8 +10,18 @@
 namespace dgp::grader::entries {
 
 using MeshMaker = std::function<Mesh(std::uint64_t seed)>;
+using OperationMaker =
+    std::function<std::vector<OperationSpec>(const Mesh& input, std::uint64_t seed)>;
 
-// A test of one fixed operation, chosen on the input by `choose`.
+// `test`, whose one operation is chosen on its input, run on 2M side-by-side copies of the
+// input in one task: in copy r every interior vertex and every face next to the operated
+// element (or, for a face operation, its edge neighbours) stores its (r mod M)-th halfedge
+// that touches the element, and copies M..2M-1 run the operated edge (or the face's edges)
+// the other way. So an "if (v.halfedge() == h)" a student forgot costs points
+// (catalog_rounds.cpp). \throw InvalidInput when the test has not exactly one operation.
+TestCase with_handle_rounds(TestCase test);
+
+// A test of one fixed operation, chosen on the input by `choose`, in handle-choice rounds.
 inline TestCase single(std::string id, std::string assignment, std::string title, OpKind op,
                        TestKind kind, double points, MeshMaker mesh,
                        std::function<OperationSpec(const Mesh&, std::uint64_t)> choose) {
@@ -26,7 +36,7 @@ inline TestCase single(std::string id, std::string assignment, std::string title
   test.make_operations = [choose = std::move(choose)](const Mesh& input, std::uint64_t seed) {
     return std::vector<OperationSpec>{choose(input, seed)};
   };
-  return test;
+  return with_handle_rounds(std::move(test));
 }
 
 // A seeded random sequence of `count` operations drawn from `mix`.

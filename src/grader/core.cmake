@@ -38,9 +38,11 @@ add_library(dgp_grader STATIC
   ${CMAKE_CURRENT_SOURCE_DIR}/catalog.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/catalog_a1.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/catalog_a6.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/catalog_rounds.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/generators.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/judge.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/judge_mesh.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/judge_components.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/judge_queries.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/judge_bvh.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/expected.cpp

@@ -85,6 +85,12 @@ std::optional<Verdict> compare_outcome(const Outcome& yours, const Outcome& expe
   return std::nullopt;
 }
 
+bool all_refused(const std::vector<Outcome>& outcomes) {
+  for (const Outcome& outcome : outcomes)
+    if (outcome.status != OutcomeStatus::Refused) return false;
+  return !outcomes.empty();
+}
+
 }  // namespace
 
 Verdict judge_local_ops(const TestCase& test, const Mesh& input, const Expected& expected,
@@ -101,13 +107,21 @@ Verdict judge_local_ops(const TestCase& test, const Mesh& input, const Expected&
                                        expected.operations[k], single, 1e3 * tolerance + 1e-12))
       return *verdict;
   }
-  if (single && expected.outcomes.front().status == OutcomeStatus::Refused) {
-    Mesh before = input;  // as the runner left it just before the call
-    std::string why;
-    address_operation(before, expected.operations.front(), locate_tolerance(input), why);
+  if (all_refused(expected.outcomes)) {
+    Mesh before = input;  // as the runner left it: each call preceded by its addressing
+    for (const OperationSpec& op : expected.operations) {
+      std::string why;
+      address_operation(before, op, locate_tolerance(input), why);
+    }
     if (const std::string difference = first_raw_difference(before, your_mesh); !difference.empty())
       return fail("refused but changed the mesh",
                   "a refusal must leave the mesh unchanged, bit for bit: " + difference);
+  }
+  if (test.random.count == 0 && expected.operations.size() > 1) {
+    if (std::optional<Verdict> problem = whole_mesh_problem(your_mesh, expected.mesh))
+      return *problem;
+    return judge_components(test, your_mesh, expected.mesh, yours.outcomes, expected.outcomes,
+                            expected.operations);
   }
   const Outcome* your_last = yours.outcomes.empty() ? nullptr : &yours.outcomes.back();
   const Outcome* expected_last = expected.outcomes.empty() ? nullptr : &expected.outcomes.back();

@@ -3,7 +3,9 @@
 // mesh rebuilt from its raw dump) with the expected results. Nothing the runner printed is
 // taken as a verdict; only its outcomes and its mesh are compared.
 
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "grader/catalog.h"
 #include "grader/expected.h"
@@ -28,6 +30,19 @@ Verdict judge_local_ops(const TestCase& test, const Mesh& input, const Expected&
 // anchored at `last` (the last operation's outcome, when it returned an element).
 Verdict judge_mesh(const TestCase& test, const Mesh& your_mesh, const Mesh& expected_mesh,
                    const Outcome* your_last, const Outcome* expected_last);
+
+// Your mesh is invalid, or its element counts differ from the expected mesh's.
+std::optional<Verdict> whole_mesh_problem(const Mesh& your_mesh, const Mesh& expected_mesh);
+
+// The mesh part when the expected mesh has several connected components (handle-choice
+// rounds, one operation per copy): the same checks per component, each anchored at the
+// outcome of the operation inside it; components are paired by position [O(C (V + H + F))].
+Verdict judge_components(const TestCase& test, const Mesh& your_mesh, const Mesh& expected_mesh,
+                         const std::vector<Outcome>& yours, const std::vector<Outcome>& expected,
+                         const std::vector<OperationSpec>& operations);
+
+// The connected components of a valid mesh, each rebuilt as a mesh of its own.
+std::vector<Mesh> components(const Mesh& mesh);
 
 // A6: each answer against the framework's own queries (src/query), in order, stopping at the
 // first wrong one: closest points by distance within 1e-9 of the relevant bounding-box

@@ -92,16 +92,21 @@ std::string violations(const ValidationReport& report) {
 
 }  // namespace
 
-Verdict judge_mesh(const TestCase& test, const Mesh& your_mesh, const Mesh& expected_mesh,
-                   const Outcome* your_last, const Outcome* expected_last) {
+std::optional<Verdict> whole_mesh_problem(const Mesh& your_mesh, const Mesh& expected_mesh) {
   if (const ValidationReport report = validate(your_mesh); !report.ok())
-    return {false, "invalid mesh", violations(report)};
+    return Verdict{false, "invalid mesh", violations(report)};
   if (your_mesh.n_vertices() != expected_mesh.n_vertices() ||
       your_mesh.n_edges() != expected_mesh.n_edges() ||
       your_mesh.n_faces() != expected_mesh.n_faces())
-    return {
+    return Verdict{
         false, "mesh differs",
         "your mesh has " + counts(your_mesh) + "; the reference's has " + counts(expected_mesh)};
+  return std::nullopt;
+}
+
+Verdict judge_mesh(const TestCase& test, const Mesh& your_mesh, const Mesh& expected_mesh,
+                   const Outcome* your_last, const Outcome* expected_last) {
+  if (std::optional<Verdict> problem = whole_mesh_problem(your_mesh, expected_mesh)) return *problem;
   if (expected_mesh.n_edges() == 0) return {true, "passed", ""};
   const double diagonal = std::max(bounding_box(expected_mesh).diagonal(), 1e-300);
   const Anchors anchors =

@@ -102,7 +102,9 @@ OpKind op_kind_named(std::string_view name) {
   throw InvalidInput("op_kind_named: unknown operation '" + std::string(name.substr(0, 40)) + "'");
 }
 
-std::string describe(const OperationSpec& op) {
+namespace {
+
+std::string describe_call(const OperationSpec& op) {
   const std::string ends = format_point(op.from) + " and " + format_point(op.to);
   switch (op.op) {
     case OpKind::Flip: return "flip the edge between " + ends;
@@ -115,6 +117,42 @@ std::string describe(const OperationSpec& op) {
     case OpKind::Extrude: return "extrude the face left of " + ends;
   }
   return "?";
+}
+
+const char* handle_owner(ElementKind kind) {
+  switch (kind) {
+    case ElementKind::Vertex: return "its origin";
+    case ElementKind::Face: return "its face";
+    default: return "its edge";
+  }
+}
+
+json handle_to_json(const HandleChoice& choice) {
+  return {{"kind", kind_name(choice.kind)}, {"from", to_json(choice.from)}, {"to", to_json(choice.to)}};
+}
+
+HandleChoice handle_from_json(const json& j) {
+  HandleChoice choice;
+  const std::string kind = member(j, "kind").get<std::string>();
+  if (kind == kind_name(ElementKind::Vertex)) choice.kind = ElementKind::Vertex;
+  else if (kind == kind_name(ElementKind::Face)) choice.kind = ElementKind::Face;
+  else if (kind == kind_name(ElementKind::Edge)) choice.kind = ElementKind::Edge;
+  else throw InvalidInput("handles: unknown kind '" + kind.substr(0, 40) + "'");
+  choice.from = position_from_json(member(j, "from"), "handles");
+  choice.to = position_from_json(member(j, "to"), "handles");
+  return choice;
+}
+
+}  // namespace
+
+std::string describe(const OperationSpec& op) {
+  std::string text = describe_call(op);
+  for (std::size_t k = 0; k < op.handles.size(); ++k) {
+    const HandleChoice& choice = op.handles[k];
+    text += (k == 0 ? ", after making " : ", ") + format_point(choice.from) + " -> " +
+            format_point(choice.to) + " the halfedge of " + handle_owner(choice.kind);
+  }
+  return text;
 }
 
 const char* to_string(OutcomeStatus status) { return kStatuses[std::size_t(status)]; }
@@ -143,6 +181,11 @@ glm::dvec3 position_from_json(const json& j, const char* field) {
 json to_json(const OperationSpec& op) {
   json j = {{"op", to_string(op.op)}, {"from", to_json(op.from)}, {"to", to_json(op.to)}};
   if (op.offset != glm::dvec3(0.0)) j["offset"] = to_json(op.offset);
+  if (!op.handles.empty()) {
+    json handles = json::array();
+    for (const HandleChoice& choice : op.handles) handles.push_back(handle_to_json(choice));
+    j["handles"] = handles;
+  }
   return j;
 }
 
@@ -152,6 +195,12 @@ OperationSpec operation_from_json(const json& j) {
   op.from = position_from_json(member(j, "from"), "from");
   op.to = position_from_json(member(j, "to"), "to");
   if (j.contains("offset")) op.offset = position_from_json(j["offset"], "offset");
+  if (j.contains("handles")) {
+    const json& handles = j["handles"];
+    if (!handles.is_array() || handles.size() > 1000)
+      throw InvalidInput("handles: not an array of at most 1000 choices");
+    for (const json& choice : handles) op.handles.push_back(handle_from_json(choice));
+  }
   return op;
 }
 

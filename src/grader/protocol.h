@@ -32,14 +32,26 @@ OpKind op_kind_named(std::string_view name);
 // `to`; a face operation runs on the face left of the halfedge from -> to, which the runner
 // first makes that face's halfedge (so triangulate's fan corner is the same on every
 // track). Extrude then moves the new ring by `offset`, so no two vertices coincide.
+// Before addressing the operation, the runner makes each listed halfedge (from -> to) the
+// stored halfedge of its origin vertex, its face or its edge, so a test can choose which
+// handles touch the operated element (catalog "handle choice" rounds).
+struct HandleChoice {
+  ElementKind kind = ElementKind::Vertex;  // Vertex, Face or Edge
+  glm::dvec3 from{0.0};
+  glm::dvec3 to{0.0};
+  bool operator==(const HandleChoice&) const = default;
+};
+
 struct OperationSpec {
   OpKind op = OpKind::Flip;
   glm::dvec3 from{0.0};
   glm::dvec3 to{0.0};
   glm::dvec3 offset{0.0};
+  std::vector<HandleChoice> handles;  // applied first, in order
   bool operator==(const OperationSpec&) const = default;
 };
-// "split the edge between (0.5, 0, 0) and (1, 0.25, 0)"; "triangulate the face left of ...".
+// "split the edge between (0.5, 0, 0) and (1, 0.25, 0)"; "triangulate the face left of ...";
+// with handle choices, "..., after making (0, 0, 0) -> (1, 0, 0) the halfedge of its vertex".
 std::string describe(const OperationSpec& op);
 
 enum class OutcomeStatus { Returned, Refused, Threw, NotImplemented, Stopped };

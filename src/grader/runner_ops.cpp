@@ -97,6 +97,57 @@ Outcome dispatch(Ops& ops, const Track& track, Mesh& mesh, const OperationSpec& 
   return {OutcomeStatus::Stopped, std::nullopt, "unknown operation"};
 }
 
+// Swaps the two halfedges of edge e (records 2e and 2e+1) and every link to them, so that
+// e.halfedge() runs the other way; the mesh stays the same up to renumbering.
+void swap_orientation(Mesh& mesh, Index e) {
+  const Index h0 = 2 * e, h1 = h0 + 1;
+  auto swapped = [&](Index x) { return x == h0 ? h1 : x == h1 ? h0 : x; };
+  auto relinked = [&](HalfedgeRecord r) {
+    r.next = swapped(r.next), r.prev = swapped(r.prev);
+    return r;
+  };
+  const HalfedgeRecord r0 = mesh.halfedge_record(h0), r1 = mesh.halfedge_record(h1);
+  std::vector<std::pair<Index, HalfedgeRecord>> neighbours;
+  for (Index q : {r0.next, r0.prev, r1.next, r1.prev}) {
+    bool seen = q == h0 || q == h1;
+    for (const auto& [index, record] : neighbours) seen = seen || index == q;
+    if (!seen) neighbours.push_back({q, relinked(mesh.halfedge_record(q))});
+  }
+  mesh.restore_halfedge(h0, relinked(r1));
+  mesh.restore_halfedge(h1, relinked(r0));
+  for (const auto& [index, record] : neighbours) mesh.restore_halfedge(index, record);
+  for (Index v : {r0.vertex, r1.vertex}) {
+    const Index stored = mesh.vertex_halfedge(v);
+    if (stored == h0 || stored == h1) mesh.restore_vertex(v, swapped(stored), mesh.vertex_position(v));
+  }
+  for (Index f : {r0.face, r1.face}) {
+    if (f == kNoIndex) continue;
+    const Index stored = mesh.face_halfedge(f);
+    if (stored == h0 || stored == h1) mesh.restore_face(f, swapped(stored));
+  }
+}
+
+// Makes each chosen halfedge the stored one of its owner; "" or why it cannot.
+std::string apply_handles(Mesh& mesh, const std::vector<HandleChoice>& handles, double tolerance) {
+  for (const HandleChoice& choice : handles) {
+    std::string why;
+    const std::optional<Index> h = locate_halfedge(mesh, choice.from, choice.to, tolerance, why);
+    if (!h) return "cannot choose a handle: " + why;
+    const Halfedge halfedge = mesh.halfedge(*h);
+    if (choice.kind == ElementKind::Vertex) {
+      if (halfedge.vertex().is_boundary() && !halfedge.is_boundary())
+        return "cannot choose a handle: a boundary vertex keeps its boundary halfedge";
+      halfedge.vertex().set_halfedge(halfedge);
+    } else if (choice.kind == ElementKind::Face) {
+      if (halfedge.is_boundary()) return "cannot choose a handle: that halfedge has no face";
+      halfedge.face().set_halfedge(halfedge);
+    } else if (halfedge.edge().halfedge() != halfedge) {
+      swap_orientation(mesh, halfedge.edge().index());
+    }
+  }
+  return "";
+}
+
 Outcome stopped(std::string message) {
   return {OutcomeStatus::Stopped, std::nullopt, std::move(message)};
 }
@@ -166,6 +217,7 @@ std::vector<glm::dvec3> element_positions(const Mesh& mesh, ElementKind kind, In
 
 std::optional<Index> address_operation(Mesh& mesh, const OperationSpec& op, double tolerance,
                                        std::string& why) {
+  if (why = apply_handles(mesh, op.handles, tolerance); !why.empty()) return std::nullopt;
   const std::optional<Index> h = locate_halfedge(mesh, op.from, op.to, tolerance, why);
   if (!h || !takes_face(op.op)) return h;
   const Index f = mesh.halfedge_record(*h).face;

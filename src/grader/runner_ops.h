@@ -17,9 +17,9 @@ std::optional<Index> locate_vertex(const Mesh& mesh, const glm::dvec3& p, double
 std::optional<Index> locate_halfedge(const Mesh& mesh, const glm::dvec3& from, const glm::dvec3& to,
                                      double tolerance, std::string& why);
 
-// Finds the halfedge an operation addresses and, for a face operation, makes it the face's
-// halfedge (the one write the runner makes itself). nullopt, with `why` set, when the edge
-// or face is not there.
+// Applies the operation's handle choices, finds the halfedge it addresses and, for a face
+// operation, makes it the face's halfedge (the only writes the runner makes itself).
+// nullopt, with `why` set, when a halfedge, the edge or the face is not there.
 std::optional<Index> address_operation(Mesh& mesh, const OperationSpec& op, double tolerance,
                                        std::string& why);
 

@@ -10,6 +10,8 @@
 #include <catch2/catch.hpp>
 
 #include "grader/expected.h"
+#include "grader/judge.h"
+#include "grader/runner_ops.h"
 #include "mesh/validate.h"
 
 namespace dgp::grader {
@@ -90,8 +92,84 @@ TEST_CASE("every test's input is a valid mesh and its fixed operation is address
     if (test.make_queries)
       CHECK_FALSE(test.make_queries(input, test.seed).empty());
     else if (test.random.count == 0)
-      CHECK(test.make_operations(input, test.seed).size() == 1);
+      CHECK(test.make_operations(input, test.seed).size() == components(input).size());
   }
+}
+
+// The stored halfedges in force when round `op` of a test calls its operation.
+struct RoundState {
+  Mesh mesh;
+  Halfedge h;
+};
+RoundState state_of_round(const Mesh& input, const OperationSpec& op) {
+  RoundState state{input, {}};
+  std::string why;
+  const std::optional<Index> h = address_operation(state.mesh, op, locate_tolerance(input), why);
+  INFO(why);
+  REQUIRE(h);
+  state.h = state.mesh.halfedge(*h);
+  return state;
+}
+
+TEST_CASE("handle-choice rounds: each hand-made case runs once per copy, one copy per round",
+          "[grader][catalog][rounds]") {
+  for (const TestCase& test : catalog()) {
+    if (test.make_queries || test.random.count > 0) continue;
+    INFO(test.id);
+    const Mesh input = make_input(test);
+    const std::vector<OperationSpec> ops = test.make_operations(input, test.seed);
+    CHECK(ops.size() >= 2);
+    CHECK(ops.size() % 2 == 0);
+    CHECK(components(input).size() == ops.size());
+    for (const OperationSpec& op : ops) CHECK_FALSE(op.handles.empty());
+  }
+}
+
+TEST_CASE("handle-choice rounds: the operated edge runs both ways and each endpoint stores "
+          "each halfedge that touches it",
+          "[grader][catalog][rounds]") {
+  for (const char* id : {"A1.flip.interior", "A1.split.interior", "A1.collapse.interior",
+                         "A1x.dissolve.interior"}) {
+    INFO(id);
+    const TestCase test = select_tests(id).at(0);
+    const Mesh input = make_input(test);
+    std::set<std::string> seen;
+    for (const OperationSpec& op : test.make_operations(input, test.seed)) {
+      const RoundState round = state_of_round(input, op);
+      const Halfedge h = round.h, t = h.twin();
+      const Edge e = h.edge();
+      seen.insert(e.halfedge() == h ? "edge along h" : "edge along t");
+      if (h.vertex().halfedge() == h) seen.insert("a stores h");
+      if (t.vertex().halfedge() == t) seen.insert("b stores t");
+      if (h.vertex().halfedge() == t.next()) seen.insert("a stores t.next()");
+      if (t.vertex().halfedge() == h.next()) seen.insert("b stores h.next()");
+      if (h.face().halfedge() == h) seen.insert("f stores h");
+      if (h.face().halfedge() == h.next()) seen.insert("f stores h.next()");
+      if (t.face().halfedge() == t) seen.insert("g stores t");
+      if (h.next().tip().halfedge() == h.prev()) seen.insert("c stores h.prev()");
+    }
+    CHECK(seen == std::set<std::string>{"edge along h", "edge along t", "a stores h",
+                                        "b stores t", "a stores t.next()", "b stores h.next()",
+                                        "f stores h", "f stores h.next()", "g stores t",
+                                        "c stores h.prev()"});
+  }
+}
+
+TEST_CASE("handle-choice rounds: a face operation's neighbours and corners rotate too",
+          "[grader][catalog][rounds]") {
+  const TestCase test = select_tests("A1.triangulate.quad").at(0);
+  const Mesh input = make_input(test);
+  std::set<std::string> seen;
+  for (const OperationSpec& op : test.make_operations(input, test.seed)) {
+    const RoundState round = state_of_round(input, op);
+    CHECK(round.h.face().halfedge() == round.h);  // the fan corner is the test's
+    const Halfedge across = round.h.twin();
+    seen.insert(across.edge().halfedge() == round.h ? "edge along h" : "edge along twin");
+    if (across.face().halfedge() == across) seen.insert("neighbour stores the twin");
+    if (round.h.vertex().halfedge() == round.h) seen.insert("corner stores h");
+  }
+  CHECK(seen == std::set<std::string>{"edge along h", "edge along twin",
+                                      "neighbour stores the twin", "corner stores h"});
 }
 
 TEST_CASE("glob patterns select tests by id", "[grader][catalog]") {

@@ -40,8 +40,14 @@ Task sample_task() {
   task.track = "student";
   task.local_ops_track = "reference";
   task.locate_tolerance = 1.5e-7;
-  task.operations = {{OpKind::Flip, {0.1, 0.2, 0.3}, {1, 2, 3}, {0, 0, 0}},
-                     {OpKind::Extrude, {0.5, 1.0 / 3.0, 0}, {1, 0, 0}, {0, 0, 0.25}}};
+  task.operations = {{OpKind::Flip,
+                      {0.1, 0.2, 0.3},
+                      {1, 2, 3},
+                      {0, 0, 0},
+                      {{ElementKind::Edge, {1, 2, 3}, {0.1, 0.2, 0.3}},
+                       {ElementKind::Vertex, {0.1, 0.2, 0.3}, {1, 2, 3}},
+                       {ElementKind::Face, {1, 2, 3}, {0.5, 0, 0}}}},
+                     {OpKind::Extrude, {0.5, 1.0 / 3.0, 0}, {1, 0, 0}, {0, 0, 0.25}, {}}};
   return task;
 }
 

@@ -86,3 +86,22 @@ dgp_variant(collapse_face_boundary FILE collapse_face.cpp ONLY "A1x.collapse_fac
   FIND [[    if (ring.corners[i].is_boundary()) return false;
 ]] REPLACE ""
   WHAT "collapse_face that accepts a corner on the boundary")
+
+# Handle choice: each "fix the halfedge of" statement, caught by the hand-made tests'
+# handle-choice rounds (catalog_rounds.cpp), not only by the random ones.
+dgp_variant(flip_keeps_a_halfedge FILE flip.cpp ONLY "A1.flip.*"
+  FIND [[  if (a.halfedge() == h) a.set_halfedge(tn);
+]] REPLACE [[  (void)a;
+]]
+  WHAT "flip that never updates a.halfedge()")
+
+dgp_variant(flip_keeps_b_halfedge FILE flip.cpp ONLY "A1.flip.*"
+  FIND [[  if (b.halfedge() == t) b.set_halfedge(hn);
+]] REPLACE [[  (void)b;
+]]
+  WHAT "flip that never updates b.halfedge()")
+
+dgp_variant(split_keeps_a_halfedge FILE split.cpp ONLY "A1.split.*"
+  FIND [[  if (a.halfedge() == h) a.set_halfedge(am);  // am lies where h was, in the same face
+]] REPLACE ""
+  WHAT "split that forgot a.set_halfedge(...)")
