@@ -1,6 +1,8 @@
 // Reference edge collapse (handout A1 §4). The checks come first and write nothing; the
 // surgery follows OpenMesh's collapse: b survives, a's halfedges move to b, and each
 // vanishing triangle keeps its edge at b and drops its edge at a.
+#include <algorithm>
+
 #include "helpers.h"
 
 namespace dgp::reference {
@@ -42,16 +44,25 @@ bool link_condition_holds(Vertex a, Vertex b, Vertex vl, Vertex vr) {
   return true;
 }
 
-// (5): a and b interior, both sides triangles, and the merged vertex would be left with
-// two faces that are triangles: a pillow. With both sides triangles the merged degree is
-// deg a + deg b - 4, so this is exactly deg a == deg b == 3 (a tetrahedron in a
-// triangle mesh; a polygon mesh keeps the collapse when the two faces are not triangles).
-bool leaves_pillow(Vertex a, Vertex b, const Side& hs, const Side& ts) {
-  if (!hs.is_triangle || !ts.is_triangle || a.is_boundary() || b.is_boundary()) return false;
-  if (a.degree() != 3 || b.degree() != 3) return false;
-  const Halfedge h = hs.s;
-  // The face of a and the face of b that are not next to e.
-  return detail::is_triangle_side(h.prev().twin()) && detail::is_triangle_side(h.next().twin());
+// (5): the collapse would leave a pillow, a closed part of just two faces (then glued
+// along all their edges). Each vanishing triangle takes one face with it, so that is a
+// closed part of 2 + (triangle sides) faces now: any edge of a tetrahedron or of a quad
+// pillow, or v0v1 of a quad pillow with one quad cut in two. The search stops past that
+// many faces [O(the degrees of at most 5 faces)].
+bool leaves_pillow(const Side& hs, const Side& ts) {
+  if (hs.s.is_boundary() || ts.s.is_boundary()) return false;
+  const std::size_t limit = 2 + std::size_t(hs.is_triangle) + std::size_t(ts.is_triangle);
+  std::vector<Face> part = {hs.s.face()};
+  for (std::size_t k = 0; k < part.size(); ++k) {
+    for (Halfedge g : part[k].halfedges()) {
+      if (g.twin().is_boundary()) return false;
+      const Face across = g.twin().face();
+      if (std::find(part.begin(), part.end(), across) != part.end()) continue;
+      if (part.size() == limit) return false;
+      part.push_back(across);
+    }
+  }
+  return true;
 }
 
 // (7): a face around a that is not next to e holds b. A triangle holding a and b would
@@ -74,7 +85,7 @@ bool is_collapse_refused(Halfedge h, const Side& hs, const Side& ts) {
   if (!hs.apex.is_null() && hs.apex == ts.apex) return true;              // (2)
   if (!link_condition_holds(a, b, hs.apex, ts.apex)) return true;         // (3)
   if (pinches) return true;                                               // (4)
-  if (leaves_pillow(a, b, hs, ts)) return true;                           // (5)
+  if (leaves_pillow(hs, ts)) return true;                                 // (5)
   if (glues_face_to_itself(hs) || glues_face_to_itself(ts)) return true;  // (6)
   return face_holds_both(h);                                              // (7)
 }

@@ -29,6 +29,8 @@ std::optional<Vertex> split_edge(Mesh& mesh, Edge e) {
   const Halfedge h = e.halfedge(), t = h.twin();
   const Vertex a = h.vertex(), b = t.vertex();
   const bool cut_h = detail::is_triangle_side(h), cut_t = detail::is_triangle_side(t);
+  // (1): a pillow's edge; both cuts would join m to the same third corner.
+  if (cut_h && cut_t && h.next().tip() == t.next().tip()) return std::nullopt;
   const Halfedge hp = h.prev(), tn = t.next();
 
   const Vertex m = mesh.new_vertex(0.5 * (a.position() + b.position()));

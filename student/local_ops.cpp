@@ -14,7 +14,7 @@ std::optional<Edge> flip_edge([[maybe_unused]] Mesh& mesh, [[maybe_unused]] Edge
 }
 
 // Inserts a vertex at the midpoint of e, cuts each neighbouring triangle in two, and
-// returns the new vertex. Refuses nothing.
+// returns the new vertex. Refuses only an edge of a pillow (two triangles, c == d).
 std::optional<Vertex> split_edge([[maybe_unused]] Mesh& mesh, [[maybe_unused]] Edge e) {
   throw NotImplemented("split_edge", "A1 §3");
 }

@@ -46,7 +46,7 @@ bool run_edge_op(Mesh& m, Op op, Edge e, Counts& delta) {
     case Op::Split: {
       delta = {1, 1 + tri, tri};
       const auto v = ops().split_edge(m, e);
-      REQUIRE(v);  // split refuses nothing
+      REQUIRE(v);  // split refuses only a pillow's edge, never met here
       REQUIRE(near(v->position(), mid));
       return true;
     }

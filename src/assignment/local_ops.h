@@ -46,7 +46,9 @@ using FlipEdge = std::optional<Edge>(Mesh& mesh, Edge e);
 // Each triangle next to e is cut in two by a new edge from m to its opposite corner; a
 // face of higher degree just gains the corner m. Interior edge between two triangles:
 // V+1, E+3, F+2; boundary edge of a triangle: V+1, E+2, F+1; a non-triangle side adds no
-// edge or face (two quads: V+1, E+1, F+0). Refuses nothing on a valid mesh. The reference
+// edge or face (two quads: V+1, E+1, F+0). Refuses only (1) [ours] an edge whose two faces
+// are triangles with the same third corner (c == d, a pillow): both cuts would join m to c,
+// a duplicate edge. The reference
 // keeps h (now m->b), adds the edge a-m, and each cut face keeps the half holding h or t.
 // [handout A1 §3]
 using SplitEdge = std::optional<Vertex>(Mesh& mesh, Edge e);
@@ -59,9 +61,13 @@ using SplitEdge = std::optional<Vertex>(Mesh& mesh, Edge e);
 // lone triangle) [OpenMesh]; (2) two triangles next to e with the same third corner
 // [OpenMesh]; (3) the link condition: a and b share a neighbour that is not the third
 // corner of a triangle next to e [OpenMesh]; (4) a and b both on the boundary while e is
-// interior [OpenMesh]; (5) [ours] a collapse that would leave two triangles glued along
-// all their edges, i.e. any edge of a tetrahedron (OpenMesh allows it and returns that
-// pillow). Polygons only, never firing on triangle meshes: (6) the two faces across a
+// interior [OpenMesh]; (5) [ours] a collapse that would leave a pillow: a closed part of
+// the mesh with at most two faces (two faces glued along all their edges). Each vanishing
+// triangle takes one face with it, so this is e lying in a closed part of at most
+// 2 + (number of triangles next to e) faces: in a triangle mesh exactly any edge of a
+// tetrahedron (OpenMesh allows it and returns the pillow); also any edge of a quad pillow,
+// or a quad-and-triangle edge of a quad pillow whose other quad is cut into two triangles.
+// Polygons only, never firing on triangle meshes: (6) the two faces across a
 // vanishing triangle's other edges are one face (OpenMesh's PolyConnectivity rule);
 // (7) [ours] a face not next to e holds both a and b (it would visit the merged vertex
 // twice). [handout A1 §4]

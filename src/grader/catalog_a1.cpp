@@ -24,24 +24,31 @@ void add_flip(std::vector<TestCase>& tests) {
                          "flip_edge: an interior edge with an endpoint on the boundary", O::Flip,
                          K::Boundary, 3, kGrid, on_edge(O::Flip, touches_boundary)));
   tests.push_back(single("A1.flip.quads", "A1", "flip_edge: an edge between two quads", O::Flip,
-                         K::Easy, 3, kQuadGrid, on_edge(O::Flip, is_interior_edge)));
+                         K::Easy, 2, kQuadGrid, on_edge(O::Flip, is_interior_edge)));
   tests.push_back(single("A1.flip.boundary_refused", "A1", "flip_edge refuses a boundary edge",
                          O::Flip, K::Refusal, 3, kGrid, on_edge(O::Flip, is_boundary_edge)));
   tests.push_back(single("A1.flip.degree3_refused", "A1",
                          "flip_edge refuses an edge of a tetrahedron (c and d already joined)",
                          O::Flip, K::Refusal, 3, jittered_by_seed(tetrahedron, 0.1),
                          on_edge(O::Flip, any_edge)));
+  tests.push_back(single("A1.flip.polygon_refused", "A1",
+                         "flip_edge refuses a flip that would put a vertex twice into a face "
+                         "(rule 4)",
+                         O::Flip, K::Refusal, 2, jittered_by_seed(pentagon_and_ear, 0.1),
+                         [](const Mesh& mesh, std::uint64_t) {
+                           return operation_between(O::Flip, mesh, 0, 1);
+                         }));
   tests.push_back(sequence("A1.flip.random_icosphere", "A1",
-                           "flip_edge: 300 random flips on a jittered icosphere", O::Flip, 4,
+                           "flip_edge: 300 random flips on a jittered icosphere", O::Flip, 3,
                            jittered_by_seed([] { return icosphere(2); }), {{O::Flip, 1}}, 300));
 }
 
 void add_split(std::vector<TestCase>& tests) {
   tests.push_back(single("A1.split.interior", "A1",
-                         "split_edge: an interior edge of a triangle grid", O::Split, K::Easy, 4,
+                         "split_edge: an interior edge of a triangle grid", O::Split, K::Easy, 3,
                          kGrid, on_edge(O::Split, is_interior_edge)));
   tests.push_back(single("A1.split.boundary", "A1", "split_edge: a boundary edge", O::Split,
-                         K::Boundary, 4, kGrid, on_edge(O::Split, is_boundary_edge)));
+                         K::Boundary, 3, kGrid, on_edge(O::Split, is_boundary_edge)));
   tests.push_back(single("A1.split.quads", "A1", "split_edge: an edge between two quads of a cube",
                          O::Split, K::Easy, 3, jittered_by_seed(cube, 0.1),
                          on_edge(O::Split, any_edge)));
@@ -50,16 +57,19 @@ void add_split(std::vector<TestCase>& tests) {
       K::Easy, 3, jittered_by_seed([] { return uv_sphere(6, 4); }), on_edge(O::Split, [](Edge e) {
         return e.halfedge().face().degree() != e.halfedge().twin().face().degree();
       })));
+  tests.push_back(single("A1.split.pillow_refused", "A1",
+                         "split_edge refuses an edge of a pillow (c == d)", O::Split, K::Refusal,
+                         2, fixed(pillow), on_edge(O::Split, any_edge)));
   tests.push_back(sequence("A1.split.random_disk", "A1",
-                           "split_edge: 300 random splits on a jittered disk", O::Split, 4,
+                           "split_edge: 300 random splits on a jittered disk", O::Split, 3,
                            jittered_by_seed([] { return disk(3, 6); }), {{O::Split, 1}}, 300));
 }
 
 void add_collapse(std::vector<TestCase>& tests) {
   tests.push_back(single("A1.collapse.interior", "A1", "collapse_edge: an interior edge",
-                         O::Collapse, K::Easy, 4, kGrid, on_edge(O::Collapse, is_interior_edge)));
+                         O::Collapse, K::Easy, 3, kGrid, on_edge(O::Collapse, is_interior_edge)));
   tests.push_back(single("A1.collapse.boundary", "A1", "collapse_edge: a boundary edge",
-                         O::Collapse, K::Boundary, 4, kGrid,
+                         O::Collapse, K::Boundary, 3, kGrid,
                          on_edge(O::Collapse, is_boundary_edge)));
   tests.push_back(single("A1.collapse.lone_triangle_refused", "A1",
                          "collapse_edge refuses an edge of a lone triangle (rule 1)", O::Collapse,
@@ -80,9 +90,24 @@ void add_collapse(std::vector<TestCase>& tests) {
              "collapse_edge refuses an interior edge whose ends are on the boundary (rule 4)",
              O::Collapse, K::Refusal, 3, jittered_by_seed([] { return grid(3, 1); }),
              on_edge(O::Collapse, [](Edge e) { return !e.is_boundary(); })));
+  tests.push_back(single("A1.collapse.triangle_quad", "A1",
+                         "collapse_edge: an edge between a triangle and a quad of a partly "
+                         "triangulated quad grid",
+                         O::Collapse, K::Easy, 2, jittered_by_seed(partly_triangulated_grid),
+                         on_edge(O::Collapse, [](Edge e) {
+                           return is_interior_edge(e) && e.halfedge().face().degree() !=
+                                                             e.halfedge().twin().face().degree();
+                         })));
+  tests.push_back(single("A1.collapse.cut_pillow_refused", "A1",
+                         "collapse_edge refuses an edge whose collapse leaves a pillow, on a quad "
+                         "pillow with one quad cut into triangles (rule 5)",
+                         O::Collapse, K::Refusal, 2, fixed(cut_quad_pillow),
+                         [](const Mesh& mesh, std::uint64_t) {
+                           return operation_between(O::Collapse, mesh, 0, 1);
+                         }));
   tests.push_back(sequence("A1.collapse.random_icosphere", "A1",
                            "collapse_edge: 150 random collapses on a jittered icosphere",
-                           O::Collapse, 4, jittered_by_seed([] { return icosphere(2); }),
+                           O::Collapse, 3, jittered_by_seed([] { return icosphere(2); }),
                            {{O::Collapse, 1}}, 150));
   tests.push_back(sequence("A1.mixed.random_grid", "A1",
                            "flips, splits and collapses: 600 random operations on a jittered grid",
@@ -120,7 +145,7 @@ void add_triangulate(std::vector<TestCase>& tests) {
 
 void add_extra(std::vector<TestCase>& tests) {
   tests.push_back(single("A1x.collapse_face.interior", "A1x",
-                         "collapse_face: a triangle of an icosphere", O::CollapseFace, K::Easy, 2,
+                         "collapse_face: a triangle of an icosphere", O::CollapseFace, K::Easy, 1,
                          kIcosphere, on_face(O::CollapseFace, any_halfedge)));
   tests.push_back(single(
       "A1x.collapse_face.boundary_refused", "A1x",
@@ -129,16 +154,34 @@ void add_extra(std::vector<TestCase>& tests) {
   tests.push_back(single("A1x.collapse_face.quad", "A1x", "collapse_face: a quad of a torus",
                          O::CollapseFace, K::Easy, 1, jittered_by_seed([] { return torus(8, 6); }),
                          on_face(O::CollapseFace, any_halfedge)));
+  tests.push_back(single("A1x.collapse_face.octahedron", "A1x",
+                         "collapse_face: a face of an octahedron (the merged vertex keeps exactly "
+                         "3 neighbours)",
+                         O::CollapseFace, K::Boundary, 1, jittered_by_seed(octahedron, 0.1),
+                         on_face(O::CollapseFace, any_halfedge)));
   tests.push_back(single("A1x.dissolve.interior", "A1x", "dissolve_edge: an interior edge",
-                         O::Dissolve, K::Easy, 2, kIcosphere, on_edge(O::Dissolve, any_edge)));
+                         O::Dissolve, K::Easy, 1, kIcosphere, on_edge(O::Dissolve, any_edge)));
   tests.push_back(single("A1x.dissolve.boundary_refused", "A1x",
                          "dissolve_edge refuses a boundary edge", O::Dissolve, K::Refusal, 1, kGrid,
                          on_edge(O::Dissolve, is_boundary_edge)));
+  tests.push_back(single("A1x.dissolve.degree2_refused", "A1x",
+                         "dissolve_edge refuses an edge at a vertex of degree 2", O::Dissolve,
+                         K::Refusal, 1, jittered_by_seed(quad_grid_with_degree2_vertex, 0.1),
+                         on_edge(O::Dissolve, [](Edge e) {
+                           return !e.is_boundary() &&
+                                  (e.v0().degree() == 2 || e.v1().degree() == 2);
+                         })));
+  tests.push_back(single("A1x.dissolve.shared_corner_refused", "A1x",
+                         "dissolve_edge refuses an edge whose two faces share another corner",
+                         O::Dissolve, K::Refusal, 1, fixed(faces_sharing_a_corner),
+                         [](const Mesh& mesh, std::uint64_t) {
+                           return operation_between(O::Dissolve, mesh, 0, 1);
+                         }));
   tests.push_back(sequence("A1x.dissolve.random_grid", "A1x",
                            "dissolve_edge: 30 random dissolves on a jittered grid", O::Dissolve, 2,
                            jittered_by_seed([] { return grid(5, 5); }), {{O::Dissolve, 1}}, 30));
   tests.push_back(single("A1x.extrude.triangle", "A1x", "extrude_face: a triangle of an icosphere",
-                         O::Extrude, K::Easy, 2, kIcosphere, on_face(O::Extrude, any_halfedge)));
+                         O::Extrude, K::Easy, 1, kIcosphere, on_face(O::Extrude, any_halfedge)));
   tests.push_back(single("A1x.extrude.boundary_quad", "A1x",
                          "extrude_face: a quad with an edge on the boundary", O::Extrude,
                          K::Boundary, 2, kQuadGrid,

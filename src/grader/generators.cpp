@@ -127,6 +127,72 @@ Mesh hexagon_fan() {
   return mesh_from_soup(soup);
 }
 
+Mesh pentagon_and_ear() {
+  return from_soup({{0, 0, 0}, {1, 0, 0}, {1.3, 0.8, 0}, {0.5, 1.4, 0}, {-0.3, 0.8, 0.5}},
+                   {{0, 1, 2, 3, 4}, {1, 0, 4}});
+}
+
+Mesh faces_sharing_a_corner() {
+  // a b w r s p1 p2 p3 p4: the faces of ab, (a b r w s) and (b a p1 p2 w p3 p4), both hold w.
+  return from_soup({{0, 0, 0},
+                    {1, 0, 0},
+                    {0.5, 1, 0},
+                    {1, 0.6, 0.1},
+                    {0, 0.6, 0.1},
+                    {-0.5, -0.5, -0.3},
+                    {-0.6, 1, -0.3},
+                    {1.6, 1, -0.3},
+                    {1.5, -0.5, -0.3}},
+                   {{0, 1, 3, 2, 4}, {1, 0, 5, 6, 2, 7, 8}, {0, 4, 2, 6, 5}, {1, 8, 7, 2, 3}});
+}
+
+Mesh quad_grid_with_degree2_vertex() {
+  PolygonSoup soup = to_soup(grid(3, 3, false));
+  // The middle quad's first edge is interior; its midpoint joins both faces of that edge.
+  const std::vector<Index> middle(soup.face(4).begin(), soup.face(4).end());
+  const Index u = middle[0], v = middle[1];
+  const Index m = Index(soup.positions.size());
+  soup.positions.push_back(0.5 * (soup.positions[u] + soup.positions[v]));
+  PolygonSoup cut;
+  cut.positions = soup.positions;
+  for (std::size_t f = 0; f < soup.n_faces(); ++f) {
+    std::vector<Index> face;
+    const auto corners = soup.face(f);
+    for (std::size_t k = 0; k < corners.size(); ++k) {
+      face.push_back(corners[k]);
+      const Index next = corners[(k + 1) % corners.size()];
+      if ((corners[k] == u && next == v) || (corners[k] == v && next == u)) face.push_back(m);
+    }
+    cut.add_face(std::span(face.data(), face.size()));
+  }
+  return mesh_from_soup(cut);
+}
+
+Mesh partly_triangulated_grid() {
+  const PolygonSoup soup = to_soup(grid(4, 4, false));
+  PolygonSoup cut;
+  cut.positions = soup.positions;
+  for (std::size_t f = 0; f < soup.n_faces(); ++f) {
+    const std::vector<Index> q(soup.face(f).begin(), soup.face(f).end());
+    if (f % 2 == 0 && q.size() == 4) {
+      cut.add_face({q[0], q[1], q[2]});
+      cut.add_face({q[0], q[2], q[3]});
+    } else {
+      cut.add_face(std::span(q.data(), q.size()));
+    }
+  }
+  return mesh_from_soup(cut);
+}
+
+Mesh cut_quad_pillow() {
+  return from_soup({{0, 0, 0}, {1, 0, 0}, {1, 1, 0.2}, {0, 1, 0}}, {{0, 1, 2, 3}, {0, 3, 2}, {0, 2, 1}});
+}
+
+Mesh octahedron() {
+  return from_soup({{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}},
+                   {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}});
+}
+
 Mesh canonical(const Mesh& mesh) { return mesh_from_soup(to_soup(mesh)); }
 
 OperationSpec edge_operation(OpKind op, const Mesh& mesh, std::uint64_t seed,

@@ -23,6 +23,20 @@ Mesh pillow();               // two triangles glued along their boundary: every 
 Mesh starred_icosahedron();  // an icosahedron with one face split 1-to-3 (a link-condition case)
 Mesh quad_with_chord();      // a quad whose opposite corners 0 and 2 are joined outside it
 Mesh hexagon_fan();          // a hexagon surrounded by triangles
+// A pentagon (v0 v1 v2 v3 v4) and a triangle (v1 v0 v4) glued along v0v1 and v4v0: flipping
+// v0v1 would put v4 twice into the pentagon (flip rule 4); v0 has degree 2.
+Mesh pentagon_and_ear();
+// A closed mesh of four polygons in which the two faces of edge v0v1 also share v2, away
+// from that edge (dissolve refuses it), and neither end of v0v1 has degree 2.
+Mesh faces_sharing_a_corner();
+// A 3x3 quad grid with one interior edge cut in two: its middle vertex has degree 2.
+Mesh quad_grid_with_degree2_vertex();
+// A 4x4 quad grid with every other quad cut into two triangles.
+Mesh partly_triangulated_grid();
+// A quad pillow (two quads glued along all four edges) with one quad cut into two
+// triangles by its diagonal v0v2: collapsing v0v1 would leave a triangle pillow.
+Mesh cut_quad_pillow();
+Mesh octahedron();
 
 // The mesh as the runner will read it from an OBJ file: packed, rebuilt from its soup.
 Mesh canonical(const Mesh& mesh);

@@ -45,8 +45,7 @@ TEST_CASE("every A1 operation has easy, boundary, refusal and random tests", "[g
   CHECK(kinds[OpKind::Flip] == all);
   CHECK(kinds[OpKind::Collapse] == all);
   CHECK(kinds[OpKind::Triangulate] == all);
-  // split_edge refuses nothing on a valid mesh (its contract), so it has no refusal case.
-  CHECK(kinds[OpKind::Split] == std::set<K>{K::Easy, K::Boundary, K::Random});
+  CHECK(kinds[OpKind::Split] == all);
   for (OpKind op : {OpKind::CollapseFace, OpKind::Dissolve, OpKind::Extrude}) {
     INFO(to_string(op));
     CHECK(kinds[op].count(K::Easy) == 1);
@@ -93,6 +92,22 @@ TEST_CASE("every test's input is a valid mesh and its fixed operation is address
       CHECK_FALSE(test.make_queries(input, test.seed).empty());
     else if (test.random.count == 0)
       CHECK(test.make_operations(input, test.seed).size() == components(input).size());
+  }
+}
+
+TEST_CASE("the reference refuses every round of a refusal case and no round of another",
+          "[grader][catalog][contract]") {
+  if (!reference_available()) {
+    WARN("no reference in this build: the contract's refusals are checked in the instructor tree");
+    return;
+  }
+  for (const TestCase& test : catalog()) {
+    if (test.make_queries || test.random.count > 0) continue;
+    INFO(test.id);
+    const Expected expected = compute_expected(test, make_input(test));
+    for (const Outcome& outcome : expected.outcomes)
+      CHECK(to_string(outcome.status) ==
+            std::string(test.kind == TestKind::Refusal ? "refused" : "returned"));
   }
 }
 
