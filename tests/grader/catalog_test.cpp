@@ -3,7 +3,9 @@
 
 #include "grader/catalog.h"
 
+#include <fstream>
 #include <map>
+#include <sstream>
 #include <regex>
 #include <set>
 
@@ -108,6 +110,44 @@ TEST_CASE("the reference refuses every round of a refusal case and no round of a
     for (const Outcome& outcome : expected.outcomes)
       CHECK(to_string(outcome.status) ==
             std::string(test.kind == TestKind::Refusal ? "refused" : "returned"));
+  }
+}
+
+// The rows of the handout's table of graded tests: "| `id` | points | title |".
+std::vector<std::string> handout_rows() {
+  std::ifstream in(std::string(DGP_SOURCE_DIR) + "/handouts/A1-local-operations.md");
+  REQUIRE(in);
+  std::vector<std::string> rows;
+  bool inside = false;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("<!-- graded-tests", 0) == 0) inside = true;
+    else if (line.rfind("<!-- end graded-tests", 0) == 0) inside = false;
+    else if (inside && line.rfind("| `", 0) == 0) rows.push_back(line);
+  }
+  return rows;
+}
+
+std::string points_text(double points) {
+  std::ostringstream out;
+  out << points;
+  return out.str();
+}
+
+TEST_CASE("the handout's table of graded tests is the catalog's visible A1 tests",
+          "[grader][catalog][handout]") {
+  std::vector<std::string> expected;
+  for (const TestCase& test : catalog()) {
+    if ((test.assignment == "A1" || test.assignment == "A1x") &&
+        test.visibility == Visibility::Visible)
+      expected.push_back("| `" + test.id + "` | " + points_text(test.points) + " | " + test.title +
+                         " |");
+  }
+  REQUIRE(expected.size() >= 30);
+  const std::vector<std::string> rows = handout_rows();
+  for (std::size_t k = 0; k < std::max(rows.size(), expected.size()); ++k) {
+    INFO("row " << k + 1 << " of the table in handouts/A1-local-operations.md §7");
+    CHECK((k < rows.size() ? rows[k] : "(missing)") ==
+          (k < expected.size() ? expected[k] : "(none: the catalog has no more)"));
   }
 }
 
