@@ -73,11 +73,11 @@ void add_collapse(std::vector<TestCase>& tests) {
                          on_edge(O::Collapse, is_boundary_edge)));
   tests.push_back(single("A1.collapse.lone_triangle_refused", "A1",
                          "collapse_edge refuses an edge of a lone triangle (rule 1)", O::Collapse,
-                         K::Refusal, 3, fixed(single_triangle), on_edge(O::Collapse, any_edge)));
+                         K::Refusal, 2, fixed(single_triangle), on_edge(O::Collapse, any_edge)));
   tests.push_back(
       single("A1.collapse.link_refused", "A1",
              "collapse_edge refuses an edge failing the link condition (rule 3)", O::Collapse,
-             K::Refusal, 3, fixed(starred_icosahedron), [](const Mesh& mesh, std::uint64_t) {
+             K::Refusal, 2, fixed(starred_icosahedron), [](const Mesh& mesh, std::uint64_t) {
                const Halfedge h = mesh.face(mesh.n_faces() - 3).halfedge();
                return operation_between(O::Collapse, mesh, h.vertex().index(), h.tip().index());
              }));
@@ -104,6 +104,20 @@ void add_collapse(std::vector<TestCase>& tests) {
                          O::Collapse, K::Refusal, 2, fixed(cut_quad_pillow),
                          [](const Mesh& mesh, std::uint64_t) {
                            return operation_between(O::Collapse, mesh, 0, 1);
+                         }));
+  tests.push_back(single("A1.collapse.glued_face_refused", "A1",
+                         "collapse_edge refuses an edge whose triangle has one face across both "
+                         "other edges (rule 6)",
+                         O::Collapse, K::Refusal, 1, fixed(triangle_inside_pentagon),
+                         [](const Mesh& mesh, std::uint64_t) {
+                           return operation_between(O::Collapse, mesh, 0, 1);
+                         }));
+  tests.push_back(single("A1.collapse.face_holds_both_refused", "A1",
+                         "collapse_edge refuses an edge whose ends are both corners of another "
+                         "face (rule 7)",
+                         O::Collapse, K::Refusal, 1, fixed(hexagon_with_outer_chord),
+                         [](const Mesh& mesh, std::uint64_t) {
+                           return operation_between(O::Collapse, mesh, 0, 3);
                          }));
   tests.push_back(sequence("A1.collapse.random_icosphere", "A1",
                            "collapse_edge: 150 random collapses on a jittered icosphere",

@@ -1,5 +1,6 @@
 #include "grader/generators.h"
 
+#include <cmath>
 #include <random>
 
 #include <glm/geometric.hpp>
@@ -191,6 +192,21 @@ Mesh cut_quad_pillow() {
 Mesh octahedron() {
   return from_soup({{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}},
                    {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}});
+}
+
+Mesh triangle_inside_pentagon() {
+  // a b x c d r: T (a b x), P (a x b c d), Q (b a r), and two faces closing the rest.
+  return from_soup({{0, 0, 0}, {1, 0, 0}, {0.5, 0.4, 0.3}, {1.2, 1, 0}, {-0.2, 1, 0}, {0.5, -0.8, -0.5}},
+                   {{0, 1, 2}, {0, 2, 1, 3, 4}, {1, 0, 5}, {1, 5, 4, 3}, {5, 0, 4}});
+}
+
+Mesh hexagon_with_outer_chord() {
+  std::vector<glm::dvec3> positions;
+  for (int k = 0; k < 6; ++k) {
+    const double angle = k * 3.14159265358979 / 3;
+    positions.push_back({std::cos(angle), std::sin(angle), 0.3 * (k % 2)});
+  }
+  return from_soup(positions, {{0, 1, 2, 3, 4, 5}, {0, 5, 4, 3}, {3, 2, 1, 0}});
 }
 
 Mesh canonical(const Mesh& mesh) { return mesh_from_soup(to_soup(mesh)); }

@@ -37,6 +37,12 @@ Mesh partly_triangulated_grid();
 // triangles by its diagonal v0v2: collapsing v0v1 would leave a triangle pillow.
 Mesh cut_quad_pillow();
 Mesh octahedron();
+// A closed mesh where the triangle (v0 v1 v2) of edge v0v1 has a pentagon across both of its
+// other edges (collapse rule 6).
+Mesh triangle_inside_pentagon();
+// A hexagon (v0 .. v5) closed by two quads that share its chord v0v3: collapsing v0v3
+// would put the merged vertex twice into the hexagon (collapse rule 7).
+Mesh hexagon_with_outer_chord();
 
 // The mesh as the runner will read it from an OBJ file: packed, rebuilt from its soup.
 Mesh canonical(const Mesh& mesh);
