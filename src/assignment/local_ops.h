@@ -70,7 +70,7 @@ using SplitEdge = std::optional<Vertex>(Mesh& mesh, Edge e);
 // Polygons only, never firing on triangle meshes: (6) the two faces across a
 // vanishing triangle's other edges are one face (OpenMesh's PolyConnectivity rule);
 // (7) [ours] a face not next to e holds both a and b (it would visit the merged vertex
-// twice). [handout A1 §4]
+// twice; this covers (6), whose one face holds a and b). [handout A1 §4]
 using CollapseEdge = std::optional<Vertex>(Mesh& mesh, Edge e);
 
 // Fan-triangulates f from the origin v of f.halfedge(): a face of degree n becomes n-2

@@ -4,7 +4,7 @@
 # "variants: unmutated copy scores full marks" shows that the mutation, not the plumbing,
 # loses the points. Instructor tree only (it needs reference/).
 # They test the catalog, not memory safety, so the sanitizer build skips them by default
-# (16 more runners to link and grade); -DDGP_GRADER_VARIANTS=ON there too to run them.
+# (50 more runners to link and grade); -DDGP_GRADER_VARIANTS=ON there too to run them.
 if(DGP_SANITIZE)
   set(variants_default OFF)
 else()
@@ -147,6 +147,17 @@ dgp_variant_test(unmutated full "the reference, rewritten into the student names
 include(${CMAKE_CURRENT_LIST_DIR}/variants.cmake)
 get_property(variants GLOBAL PROPERTY DGP_VARIANTS)
 list(LENGTH variants count)
-if(count LESS 10)
-  message(FATAL_ERROR "variants: ${count} variants in variants.cmake; the issue asks for at least 10")
+if(count LESS 50)
+  message(FATAL_ERROR "variants: ${count} variants in variants.cmake; one per refusal rule and "
+                      "per \"fix the halfedge of\" statement makes at least 50")
 endif()
+# After every variant's own test: the whole kill table in one log.
+set(variant_tests)
+foreach(id IN LISTS variants)
+  list(APPEND variant_tests "variants: ${id} loses points")
+endforeach()
+string(REPLACE ";" "," variant_ids "${variants}")
+add_test(NAME "variants: kill table"
+         COMMAND ${CMAKE_COMMAND} -DWORK=${variant_dir}/work -DIDS=${variant_ids}
+                 -P ${CMAKE_CURRENT_LIST_DIR}/kill_table.cmake)
+set_tests_properties("variants: kill table" PROPERTIES LABELS grader DEPENDS "${variant_tests}")
