@@ -24,29 +24,36 @@ dgp_add_test(compare_test compare_test.cpp)
 dgp_add_test(journal_test journal_undo_test.cpp journal_navigation_test.cpp journal_reader_test.cpp)
 target_link_libraries(journal_test PRIVATE dgp_journal)
 
-# Assignment tests run on one track. In the instructor's tree (reference/ present) they run
-# on the reference, which must pass them all, and a second build on the stubs is checked
-# to fail every test cleanly (NotImplemented, never a crash). In the student release they
-# run on the student's track.
+# Assignment tests run on one track. In the student release (no reference/) they run on
+# the student's track: `ctest` tests the student's code. In the instructor's tree they run
+# on the reference, which must pass them all, and the same sources are built a second
+# time on the student track as NAME_student (target dgp_student_tests builds them all):
+# `build/checked/tests/local_ops_test_student '~[extra]'` tests the student's code there,
+# and `NAME_student: stubs fail cleanly` checks that on the stubs every case fails with
+# NotImplemented and nothing crashes.
 function(dgp_add_track_test name track)
   dgp_add_test(${name} ${ARGN})
   target_compile_definitions(${name} PRIVATE DGP_TEST_TRACK="${track}")
   target_link_libraries(${name} PRIVATE dgp_${track})
 endfunction()
 
-function(dgp_add_stub_check name)
-  add_executable(${name}_on_stubs $<TARGET_OBJECTS:dgp_catch_main> ${ARGN})
-  target_link_libraries(${name}_on_stubs PRIVATE dgp_mesh Catch2::Catch2 dgp_student)
-  target_compile_definitions(${name}_on_stubs PRIVATE DGP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+if(NOT TARGET dgp_student_tests)
+  add_custom_target(dgp_student_tests)
+endif()
+function(dgp_add_student_track_test name)
+  add_executable(${name}_student $<TARGET_OBJECTS:dgp_catch_main> ${ARGN})
+  target_link_libraries(${name}_student PRIVATE dgp_mesh Catch2::Catch2 dgp_student)
+  target_compile_definitions(${name}_student PRIVATE DGP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              DGP_TEST_TRACK="student")
-  add_test(NAME "${name}: stubs fail cleanly"
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stubs_fail_cleanly.sh $<TARGET_FILE:${name}_on_stubs>)
+  add_dependencies(dgp_student_tests ${name}_student)
+  add_test(NAME "${name}_student: stubs fail cleanly"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stubs_fail_cleanly.sh $<TARGET_FILE:${name}_student>)
 endfunction()
 
 set(local_ops_sources local_ops_test.cpp local_ops_random_test.cpp local_ops_expected_test.cpp)
 if(TARGET dgp_reference)
   dgp_add_track_test(local_ops_test reference ${local_ops_sources})
-  dgp_add_stub_check(local_ops_test ${local_ops_sources})
+  dgp_add_student_track_test(local_ops_test ${local_ops_sources})
   dgp_add_track_test(ops_test reference ops_test.cpp)
   target_link_libraries(ops_test PRIVATE dgp_student)
 else()

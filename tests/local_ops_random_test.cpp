@@ -173,10 +173,14 @@ TEST_CASE("random sequences on the other primitives", "[A1][random][extra]") {
 
 // Every committed scene: real meshes with irregular valences, sharp features, a boundary,
 // genus up to 9 and, in double-torus-example, polygons. Full validation after each step
-// costs O(mesh), so the larger scenes (4k-6k faces) run fewer steps.
+// costs O(mesh), so the larger scenes (4k-6k faces) run fewer steps. The core runs use
+// only A1's required operations, so '~[extra]' runs them without the extra credit.
 namespace {
-void run_scenes(std::initializer_list<std::pair<const char*, int>> scenes, std::uint64_t seed) {
-  const std::vector<int> weights{3, 3, 3, 1, 1, 1, 1};
+const std::vector<int> kCoreWeights{3, 3, 3, 0, 1, 0, 0};
+const std::vector<int> kEveryWeight{3, 3, 3, 1, 1, 1, 1};
+
+void run_scenes(std::initializer_list<std::pair<const char*, int>> scenes, std::uint64_t seed,
+                const std::vector<int>& weights) {
   for (const auto& [name, steps] : scenes) {
     INFO("scene " << name);
     const Mesh mesh = read_mesh(std::string(DGP_SOURCE_DIR) + "/scenes/" + name + ".off").mesh;
@@ -189,11 +193,18 @@ void run_scenes(std::initializer_list<std::pair<const char*, int>> scenes, std::
 }  // namespace
 
 TEST_CASE("random sequences on the small scenes", "[A1][random][scenes]") {
-  run_scenes({{"nefertiti", 1500}, {"rotor", 1500}, {"double-torus-example", 1500}}, 401);
+  run_scenes({{"nefertiti", 1500}, {"rotor", 1500}, {"double-torus-example", 1500}}, 401,
+             kCoreWeights);
 }
 
 TEST_CASE("random sequences on the large scenes", "[A1][random][scenes]") {
-  run_scenes({{"blobby", 300}, {"cow", 300}, {"couplingdown", 300}}, 411);
+  run_scenes({{"blobby", 300}, {"cow", 300}, {"couplingdown", 300}}, 411, kCoreWeights);
+}
+
+TEST_CASE("random sequences of every operation on the scenes", "[A1][random][scenes][extra]") {
+  run_scenes({{"nefertiti", 1500}, {"rotor", 1500}, {"double-torus-example", 1500}}, 421,
+             kEveryWeight);
+  run_scenes({{"blobby", 300}, {"cow", 300}, {"couplingdown", 300}}, 431, kEveryWeight);
 }
 
 // ---------------------------------------------------------------------------------------

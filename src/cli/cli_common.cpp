@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include "mesh/io.h"
+#include "mesh/text.h"
 
 namespace dgp::cli {
 namespace {
@@ -126,7 +127,7 @@ void print_error(const std::string& message) {
     }
   }
   while (line.size() >= 2 && line.ends_with("; ")) line.resize(line.size() - 2);
-  std::cerr << "dgp: error: " << line << '\n';
+  std::cerr << "dgp: error: " << terminal_safe(line) << '\n';  // may quote a file's name
 }
 
 int run_guarded(const std::string& context, const std::function<int()>& body) {

@@ -17,6 +17,7 @@
 #include "grader/expected.h"
 #include "grader/grade.h"
 #include "grader/report.h"
+#include "mesh/text.h"
 
 namespace dgp::cli {
 namespace {
@@ -34,15 +35,6 @@ struct GradeArgs {
   bool expected_files = false;
   int threads = 2;
 };
-
-// Student text on the terminal: control characters (escape sequences) become '?'.
-std::string printable(const std::string& text) {
-  std::string out = text;
-  for (char& c : out) {
-    if ((static_cast<unsigned char>(c) < 0x20 && c != '\n' && c != '\t') || c == '\x7f') c = '?';
-  }
-  return out;
-}
 
 int list_tests(const GradeArgs& args) {
   const std::vector<grader::TestCase> tests = grader::select_tests(args.only);
@@ -72,19 +64,13 @@ int regenerate(const GradeArgs& args) {
   return kSuccess;
 }
 
+// Each failing test's feedback, indented under its id: the judge has already put any
+// student text (messages, runner output) on lines of its own after "| ".
 void print_feedback(const grader::GradeReport& report) {
   for (const grader::TestResult& test : report.tests) {
     if (test.passed || test.output.empty()) continue;
-    std::cout << "\n" << test.id << ": " << printable(test.reason) << "\n";
-    std::string line;
-    for (char c : printable(test.output) + "\n") {
-      if (c != '\n') {
-        line += c;
-        continue;
-      }
-      std::cout << "  " << line << '\n';
-      line.clear();
-    }
+    std::cout << "\n" << test.id << ": " << terminal_safe(test.reason) << "\n"
+              << terminal_safe_block(test.output, "  ");
   }
 }
 

@@ -16,6 +16,7 @@
 #include "cli/cli_common.h"
 #include "cli/commands.h"
 #include "grader/grade_all.h"
+#include "mesh/text.h"
 
 namespace dgp::cli {
 namespace {
@@ -35,7 +36,8 @@ std::string row_summary(const grader::GradebookRow& row) {
   const std::string points = is_error ? "-"
                                       : grader::format_points(row.report.score()) + "/" +
                                             grader::format_points(row.report.max_score());
-  return row.report.submission + ": " + points + " (" + row.status + ")";
+  return terminal_safe(row.report.submission) + ": " + points + " (" + terminal_safe(row.status) +
+         ")";
 }
 
 // A bar redrawn in place on a terminal; one line per finished submission otherwise (a log).
@@ -47,17 +49,16 @@ void show_progress(const grader::GradebookRow& row, std::size_t done, std::size_
   }
   constexpr std::size_t kWidth = 30;
   const std::size_t filled = total == 0 ? kWidth : done * kWidth / total;
-  std::string name = row.report.submission.substr(0, 30);
-  std::replace_if(
-      name.begin(), name.end(), [](char c) { return c >= 0 && c < 0x20; }, '?');
+  const std::string name = terminal_safe(row.report.submission.substr(0, 30));
   std::cerr << "\r\033[K[" << std::string(filled, '#') << std::string(kWidth - filled, '.') << "] "
             << done << "/" << total << "  " << name << std::flush;
   if (done == total) std::cerr << '\n';
 }
 
+// Names and statuses are student text (folder names, exception messages): filtered.
 void print_summary(const std::vector<grader::GradebookRow>& rows) {
   std::size_t width = 7;
-  for (const auto& row : rows) width = std::max(width, row.report.submission.size());
+  for (const auto& row : rows) width = std::max(width, terminal_safe(row.report.submission).size());
   std::cout << std::left << std::setw(int(width)) << "STUDENT"
             << "  POINTS    STATUS\n";
   for (const auto& row : rows) {
@@ -65,8 +66,8 @@ void print_summary(const std::vector<grader::GradebookRow>& rows) {
     const std::string points = is_error ? "-"
                                         : grader::format_points(row.report.score()) + "/" +
                                               grader::format_points(row.report.max_score());
-    std::cout << std::setw(int(width)) << row.report.submission << "  " << std::setw(8) << points
-              << "  " << row.status << '\n';
+    std::cout << std::setw(int(width)) << terminal_safe(row.report.submission) << "  "
+              << std::setw(8) << points << "  " << terminal_safe(row.status) << '\n';
   }
   std::cout << std::right << rows.size() << (rows.size() == 1 ? " submission" : " submissions")
             << " graded\n";

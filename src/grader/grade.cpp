@@ -114,7 +114,8 @@ TestResult grade_one(const TestCase& test, const Setup& setup, const fs::path& f
   result.reason = verdict.passed ? "passed" : verdict.reason;
   if (!verdict.passed) {
     result.output =
-        verdict.details + "\nseed " + std::to_string(test.seed) + "\nreplay: dgp replay " + test.id;
+        verdict.details + "\nseed " + std::to_string(test.seed) + "\nreplay: ./lab replay " +
+        test.id + " --view";
   }
   result.seconds = since(start);
   return result;

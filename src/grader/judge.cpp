@@ -53,12 +53,14 @@ Verdict failed_outcome(const Outcome& yours, std::size_t k, const OperationSpec&
   const std::string where =
       single ? "" : "operation #" + std::to_string(k + 1) + " (" + describe(op) + "): ";
   switch (yours.status) {
-    case OutcomeStatus::NotImplemented: return fail("not implemented", where + yours.message);
-    case OutcomeStatus::Threw: return fail("threw an exception", where + yours.message);
+    case OutcomeStatus::NotImplemented:
+      return fail("not implemented", where + student_message(yours.message));
+    case OutcomeStatus::Threw:
+      return fail("threw an exception", where + student_message(yours.message));
     default: {
       const bool broke = yours.message.find(" broke ") != std::string::npos ||
                          yours.message.find("changed the mesh") != std::string::npos;
-      return fail(broke ? "broke an invariant" : "stopped", where + yours.message);
+      return fail(broke ? "broke an invariant" : "stopped", where + student_message(yours.message));
     }
   }
 }
@@ -86,6 +88,20 @@ std::optional<Verdict> compare_outcome(const Outcome& yours, const Outcome& expe
 }
 
 }  // namespace
+
+std::string student_message(std::string_view message) {
+  while (!message.empty() && (message.back() == '\n' || message.back() == '\r'))
+    message.remove_suffix(1);
+  std::size_t end = message.find('\n');
+  std::string out(message.substr(0, end));
+  while (end != std::string_view::npos) {
+    message.remove_prefix(end + 1);
+    end = message.find('\n');
+    out += "\n  | ";
+    out += message.substr(0, end);
+  }
+  return out;
+}
 
 Verdict judge_local_ops(const TestCase& test, const Mesh& input, const Expected& expected,
                         const RunResult& yours, const Mesh& your_mesh) {

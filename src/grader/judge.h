@@ -4,6 +4,7 @@
 // taken as a verdict; only its outcomes and its mesh are compared.
 
 #include <string>
+#include <string_view>
 
 #include "grader/catalog.h"
 #include "grader/expected.h"
@@ -16,6 +17,11 @@ struct Verdict {
   std::string reason;   // one phrase for the table: "passed", "mesh differs", ...
   std::string details;  // what differs, in plain words (a few lines)
 };
+
+// A message from the runner (the student's exception text, or the stub's) for a verdict's
+// details: its first line as it is, each further line on a line of its own after "  | ",
+// so no line of it can pass for one of the grader's [O(n)].
+std::string student_message(std::string_view message);
 
 // Outcomes first (operation by operation, stopping at the first divergence), then the
 // mesh: validate() on the rebuilt mesh, unchanged records after a lone refusal, then

@@ -111,9 +111,9 @@ std::string check_answer(const TestCase& test, const QueryItem& q, const QueryAn
     if (a.status == OutcomeStatus::Threw && a.invalid_input) return "";
     return a.status == OutcomeStatus::Returned
                ? "returned instead of throwing InvalidInput"
-               : "threw something else than InvalidInput: " + a.message;
+               : "threw something else than InvalidInput: " + student_message(a.message);
   }
-  if (a.status != OutcomeStatus::Returned) return "threw: " + a.message;
+  if (a.status != OutcomeStatus::Returned) return "threw: " + student_message(a.message);
   switch (q.kind) {
     case QueryKind::Triangle: {
       const double tol = 1e-9 * diagonal_of({q.p, q.a, q.b, q.c});
@@ -161,7 +161,7 @@ Verdict judge_queries(const TestCase& test, const Mesh& input, const std::vector
     const QueryAnswer& a = yours.answers[k];
     const std::string where = "query #" + std::to_string(k + 1) + " (" + describe(items[k]) + "): ";
     if (a.status == OutcomeStatus::NotImplemented)
-      return fail("not implemented", where + a.message);
+      return fail("not implemented", where + student_message(a.message));
     const std::string problem = check_answer(test, items[k], a, input, yours, oracle, mesh_tol);
     if (problem.empty()) continue;
     const bool threw = a.status != OutcomeStatus::Returned && items[k].kind != QueryKind::BadInput;

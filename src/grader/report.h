@@ -58,8 +58,9 @@ std::string grading_status(const GradeReport& report);
 // asks. Written atomically like results.json. \throw IOError naming the file.
 void write_gradebook_csv(const std::vector<GradebookRow>& rows, const std::filesystem::path& path);
 
-// `text` as one RFC 4180 field: quoted, with quotes doubled, when it holds a comma, quote,
-// CR, LF or a leading or trailing space; otherwise unchanged [O(n)].
+// `text` as one RFC 4180 field: a leading =, +, -, @, tab or CR gets a ' before it (so a
+// spreadsheet shows it as text instead of running a formula); then quoted, with quotes
+// doubled, when it holds a comma, quote, CR, LF or a leading or trailing space [O(n)].
 std::string csv_field(std::string_view text);
 
 // Points for people: 2 -> "2", 1.5 -> "1.5", 1/3 -> "0.33" [O(1)].

@@ -48,11 +48,16 @@ std::string csv_row(const GradebookRow& row, const std::vector<std::string>& col
 }  // namespace
 
 std::string csv_field(std::string_view text) {
-  const bool needs_quotes = text.find_first_of(",\"\r\n") != std::string_view::npos ||
-                            (!text.empty() && (text.front() == ' ' || text.back() == ' '));
-  if (!needs_quotes) return std::string(text);
+  // A spreadsheet runs a cell that starts with one of these as a formula (OWASP's CSV
+  // injection advice): a leading ' makes it text. Student names are folder names.
+  const bool is_formula = !text.empty() && std::string_view("=+-@\t\r").find(text.front()) !=
+                                               std::string_view::npos;
+  const std::string cell = (is_formula ? "'" : "") + std::string(text);
+  const bool needs_quotes = cell.find_first_of(",\"\r\n") != std::string::npos ||
+                            (!cell.empty() && (cell.front() == ' ' || cell.back() == ' '));
+  if (!needs_quotes) return cell;
   std::string out = "\"";
-  for (const char c : text) {
+  for (const char c : cell) {
     if (c == '"') out += '"';
     out += c;
   }

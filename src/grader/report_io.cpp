@@ -8,6 +8,7 @@
 
 #include "grader/report_detail.h"
 #include "mesh/errors.h"
+#include "mesh/text.h"
 
 namespace dgp::grader::detail {
 namespace {
@@ -24,36 +25,6 @@ bool write_all(int fd, std::string_view content) {
     done += std::size_t(n);
   }
   return true;
-}
-
-// Length of the valid UTF-8 sequence at text[i], or 0 when it is not one: no overlong
-// forms, no surrogates, nothing above U+10FFFF (RFC 3629).
-std::size_t utf8_length(std::string_view text, std::size_t i) {
-  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
-  const unsigned char c = byte(i);
-  if (c < 0x80) return 1;
-  std::size_t n = 0;
-  unsigned char lo = 0x80, hi = 0xBF;  // the allowed range of the second byte
-  if (c >= 0xC2 && c <= 0xDF)
-    n = 2;
-  else if (c == 0xE0)
-    n = 3, lo = 0xA0;
-  else if (c == 0xED)
-    n = 3, hi = 0x9F;
-  else if (c >= 0xE1 && c <= 0xEF)
-    n = 3;
-  else if (c == 0xF0)
-    n = 4, lo = 0x90;
-  else if (c >= 0xF1 && c <= 0xF3)
-    n = 4;
-  else if (c == 0xF4)
-    n = 4, hi = 0x8F;
-  else
-    return 0;
-  if (i + n > text.size() || byte(i + 1) < lo || byte(i + 1) > hi) return 0;
-  for (std::size_t k = 2; k < n; ++k)
-    if (byte(i + k) < 0x80 || byte(i + k) > 0xBF) return 0;
-  return n;
 }
 
 }  // namespace
@@ -91,7 +62,7 @@ std::string valid_utf8(std::string_view text) {
   std::string out;
   out.reserve(text.size());
   for (std::size_t i = 0; i < text.size();) {
-    if (const std::size_t n = utf8_length(text, i); n > 0) {
+    if (const std::size_t n = utf8_sequence_length(text, i); n > 0) {
       out.append(text.substr(i, n));
       i += n;
     } else {

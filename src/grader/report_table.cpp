@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "grader/report.h"
+#include "mesh/text.h"
 
 namespace dgp::grader {
 namespace {
@@ -27,15 +28,6 @@ struct Painter {
 const char* colour_of(double score, double max_score, bool passed) {
   if (passed) return kGreen;
   return score > 0 && score < max_score ? kYellow : kRed;
-}
-
-// Student-controlled text without terminal control sequences (an ESC could recolour or
-// clear the instructor's terminal).
-std::string printable(const std::string& text) {
-  std::string out = text;
-  for (char& c : out)
-    if ((static_cast<unsigned char>(c) < 0x20 && c != '\t') || c == '\x7f') c = '?';
-  return out;
 }
 
 std::string fraction(double score, double max_score) {
@@ -83,7 +75,7 @@ void print_rows(const GradeReport& report, const Layout& layout, const Painter& 
         test.reason.empty() ? (test.passed ? "passed" : "failed") : test.reason;
     out << "  " << padded(name, layout.id_width) << "  "
         << padded(fraction(test.score, test.max_score), layout.points_width) << "  "
-        << paint(printable(reason), colour_of(test.score, test.max_score, test.passed)) << '\n';
+        << paint(terminal_safe(reason), colour_of(test.score, test.max_score, test.passed)) << '\n';
   }
 }
 
@@ -139,16 +131,17 @@ void print_table(const GradeReport& report, std::ostream& out, bool colour) {
   const Painter paint{colour};
   const std::vector<AssignmentTotal> totals = assignment_totals(report);
   const Layout layout = layout_of(report, totals);
-  out << paint("Grading " + report.submission + " (track " + report.track + ")", kBold) << '\n';
+  out << paint("Grading " + terminal_safe(report.submission) + " (track " +
+                       terminal_safe(report.track) + ")",
+                   kBold) << '\n';
   if (report.build_failed) {
     out << paint("The submission was not graded:", kRed) << '\n';
-    std::istringstream lines(report.build_output);
-    for (std::string line; std::getline(lines, line);) out << "  | " << printable(line) << '\n';
+    out << terminal_safe_block(report.build_output, "  | ");
   }
   print_rows(report, layout, paint, out);
   print_totals(report, totals, layout, paint, out);
   for (const std::string& warning : report.warnings)
-    out << paint("warning: ", kYellow) << printable(warning) << '\n';
+    out << paint("warning: ", kYellow) << terminal_safe(warning) << '\n';
 }
 
 }  // namespace dgp::grader

@@ -48,7 +48,7 @@ dgp_grader_cli_test("grade missing runner" CODE 2 ARGS grade --runner ${grader_w
 # The instructor's tree: the stubs are still stubs, and the reference is linked.
 if(TARGET dgp_reference)
   dgp_grader_cli_test("grade student stubs" CODE 0 ARGS grade --only A1.split.*
-                      STDOUT "not implemented.*Total +0/.*replay: dgp replay A1.split")
+                      STDOUT "not implemented.*Total +0/.*replay: [.]/lab replay A1.split")
   dgp_grader_cli_test("grade --track reference" CODE 0
                       ARGS grade --track reference --only A1.collapse.* --results-json ${grader_work}/results.json
                       STDOUT "Total +[0-9]+/[0-9]+ +100.0%" NOT_STDOUT "not implemented")

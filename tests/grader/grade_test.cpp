@@ -82,7 +82,7 @@ static void check_stubs_score_zero(const std::string& only) {
     CHECK(test.reason == "not implemented");
     CHECK(test.output.find("is not implemented yet (handout A1") != std::string::npos);
     CHECK(test.output.find("\nseed ") != std::string::npos);
-    CHECK(test.output.find("\nreplay: dgp replay " + test.id) != std::string::npos);
+    CHECK(test.output.find("\nreplay: ./lab replay " + test.id + " --view") != std::string::npos);
   }
 }
 

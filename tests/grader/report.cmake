@@ -6,7 +6,7 @@ endif()
 # The report formats are pure functions of a GradeReport: hand-built reports, no grader.
 find_package(EXPAT REQUIRED)  # a real XML parser checks the JUnit output
 dgp_add_test(report_test report_table_test.cpp report_json_test.cpp report_junit_test.cpp
-             report_csv_test.cpp)
+             report_csv_test.cpp report_text_test.cpp)
 target_link_libraries(report_test PRIVATE dgp_grader_report nlohmann_json::nlohmann_json
                       EXPAT::EXPAT)
 
@@ -28,4 +28,14 @@ if(TARGET dgp_grader_batch AND TARGET dgp_grader_sandbox)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/grade_all_cli.cmake)
   set_tests_properties("grade_all_cli: a folder of submissions into a gradebook"
                        PROPERTIES LABELS grader)
+endif()
+
+# Student text (folder names, exception messages) cannot forge the terminal report or the
+# gradebook: hostile/forged_report.cmake.
+if(TARGET dgp_grader_batch AND TARGET dgp_grader_sandbox)
+  add_test(NAME "hostile: student text cannot forge the reports"
+           COMMAND ${CMAKE_COMMAND} -DDGP=$<TARGET_FILE:dgp> -DSOURCE=${PROJECT_SOURCE_DIR}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/forged_report
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/hostile/forged_report.cmake)
+  set_tests_properties("hostile: student text cannot forge the reports" PROPERTIES LABELS grader)
 endif()

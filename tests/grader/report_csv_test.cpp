@@ -52,6 +52,28 @@ TEST_CASE("csv: fields are quoted exactly when RFC 4180 needs it", "[report]") {
   CHECK(csv_field(" padded") == "\" padded\"");
 }
 
+TEST_CASE("csv: a cell a spreadsheet would run as a formula is text", "[report]") {
+  CHECK(csv_field("=HYPERLINK(\"http://x\")") == "\"'=HYPERLINK(\"\"http://x\"\")\"");
+  CHECK(csv_field("+1") == "'+1");
+  CHECK(csv_field("-2+3") == "'-2+3");
+  CHECK(csv_field("@SUM(A1)") == "'@SUM(A1)");
+  CHECK(csv_field("\t=1") == "'\t=1");
+  CHECK(csv_field("\r=1") == "\"'\r=1\"");
+  CHECK(csv_field("a=b") == "a=b");  // only the first character matters
+  CHECK(csv_field("o'brien") == "o'brien");
+  SECTION("a student named like a formula, in the gradebook") {
+    const fs::path dir = scratch_dir("report-csv-formula");
+    GradeReport mallory = sample_report();
+    mallory.submission = "=cmd|' /C calc'!A0";
+    write_gradebook_csv({{mallory, "graded"}}, dir / "gradebook.csv");
+    const auto table = parse_csv(read_text(dir / "gradebook.csv"));
+    REQUIRE(table.size() == 2);
+    CHECK(table[1][0] == "'=cmd|' /C calc'!A0");
+    CHECK(table[1][1] == "8.5");  // points stay numbers
+    fs::remove_all(dir);
+  }
+}
+
 TEST_CASE("csv: one row per submission with per-assignment columns", "[report]") {
   // build_failed_report() has a 0-point "build" test: no column for it.
   const fs::path dir = scratch_dir("report-csv");

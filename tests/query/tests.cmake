@@ -4,14 +4,15 @@ dgp_add_test(query_test query/closest_point_test.cpp query/bvh_test.cpp query/in
              query/distance_test.cpp)
 target_link_libraries(query_test PRIVATE dgp_query)
 
-# Assignment A6 on one track: the reference in the instructor's tree (and the stubs must
-# fail every case cleanly), the student's track in the release. The framework's queries
+# Assignment A6 on one track: the reference in the instructor's tree (and queries_test_student
+# on the student's track, which on the stubs must fail every case cleanly), the student's
+# track in the release. The framework's queries
 # are the test's second opinion.
 set(queries_sources query/queries_test.cpp)
 if(TARGET dgp_reference)
   dgp_add_track_test(queries_test reference ${queries_sources})
-  dgp_add_stub_check(queries_test ${queries_sources})
-  target_link_libraries(queries_test_on_stubs PRIVATE dgp_query)
+  dgp_add_student_track_test(queries_test ${queries_sources})
+  target_link_libraries(queries_test_student PRIVATE dgp_query)
 else()
   dgp_add_track_test(queries_test student ${queries_sources})
 endif()
