@@ -1,10 +1,13 @@
 // dgp replay TEST-ID [-o DIR] [--track T] [--view]: reproduces one graded test. Writes its
 // input mesh (and the task, the expected mesh and, when valid, yours) into DIR, runs the
 // track's function on it in this process under checked Ops, and prints the judge's verdict
-// with the first mismatch; --view then opens the input in dgp-view. Exit 0 the test
+// with the first mismatch. A failed test also gets the mesh just before the failing
+// operation and a scene that replays the test's operations in dgp-view up to there;
+// --view opens it (the input, when the test passed). Exit 0 the test
 // passes, 1 it fails, 2 bad input (unknown test id, ...).
 
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -12,6 +15,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
 #include "grader/catalog.h"
@@ -19,6 +23,7 @@
 #include "grader/judge.h"
 #include "grader/runner.h"
 #include "mesh/io.h"
+#include "mesh/text.h"
 #include "mesh/validate.h"
 
 namespace dgp::cli {
@@ -40,12 +45,52 @@ constexpr const char* kViewer = DGP_VIEWER_PATH;
 constexpr const char* kViewer = nullptr;
 #endif
 
-// Replaces this process by the viewer on the replayed input. \throw Error if it cannot.
-[[noreturn]] void open_viewer(const std::string& input_path) {
+// Replaces this process by the viewer on `path` (a mesh, or the replay's scene).
+// \throw Error if it cannot.
+[[noreturn]] void open_viewer(const std::string& path) {
   if (kViewer == nullptr) throw Error("--view: this build has no viewer (dgp-view)");
   std::cout.flush();
-  execl(kViewer, "dgp-view", input_path.c_str(), static_cast<char*>(nullptr));
+  execl(kViewer, "dgp-view", path.c_str(), static_cast<char*>(nullptr));
   throw Error(std::string("--view: cannot start ") + kViewer);
+}
+
+// The operation (from 0) where yours first went wrong: the first outcome that failed or
+// differs from the reference's, else the last one (only the final mesh differs).
+std::size_t failing_operation(const grader::Expected& expected, const grader::RunResult& result) {
+  using grader::OutcomeStatus;
+  for (std::size_t k = 0; k < result.outcomes.size(); ++k) {
+    const grader::Outcome& yours = result.outcomes[k];
+    if (yours.status != OutcomeStatus::Returned && yours.status != OutcomeStatus::Refused) return k;
+    if (k >= expected.outcomes.size()) return k;
+    const grader::Outcome& reference = expected.outcomes[k];
+    if (yours.status != reference.status ||
+        (yours.element && reference.element && yours.element->kind != reference.element->kind))
+      return k;
+  }
+  return result.outcomes.empty() ? 0 : result.outcomes.size() - 1;
+}
+
+// DIR/ID.before.obj: the input after your operations before the failing one; and
+// DIR/ID.view.json: the scene dgp-view replays the test's operations from, stopping there.
+// Returns the scene's path.
+std::string write_failing_step(const grader::TestCase& test, const grader::Task& task,
+                               const Mesh& input, std::size_t failing, const fs::path& dir) {
+  grader::Task prefix = task;
+  prefix.operations.resize(failing);
+  Mesh before = input;
+  grader::execute_task(prefix, before);
+  const std::string before_path = (dir / (test.id + ".before.obj")).string();
+  write_mesh(before, before_path);
+  std::cout << "failing operation #" << failing + 1 << ": "
+            << grader::describe(task.operations[failing]) << "\nthe mesh just before it: "
+            << before_path << '\n';
+  const nlohmann::json scene = {
+      {"mesh", test.id + ".input.obj"},
+      {"display", {{"wireframe", true}, {"boundary", true}}},
+      {"replay", {{"task", "task.json"}, {"stop_before", failing + 1}, {"track", task.track}}}};
+  const std::string scene_path = (dir / (test.id + ".view.json")).string();
+  std::ofstream(scene_path) << scene.dump(2) << '\n';
+  return scene_path;
 }
 
 grader::TestCase find_test(const std::string& id) {
@@ -64,7 +109,7 @@ void print_outcomes(const grader::Expected& expected, const grader::RunResult& r
   std::cout << " (" << refused << " refused)\n";
   if (n > 0 && !result.outcomes.back().message.empty())
     std::cout << "last: " << grader::to_string(result.outcomes.back().status) << ": "
-              << result.outcomes.back().message << '\n';
+              << terminal_safe(result.outcomes.back().message) << '\n';
 }
 
 // A6: the test's queries answered by the track in this process, judged like the grader.
@@ -79,8 +124,8 @@ int replay_queries(const grader::TestCase& test, const Mesh& input, const std::s
             << "\nanswered " << result.answers.size() << " of " << task.queries.size()
             << " queries\n";
   const grader::Verdict verdict = grader::judge_queries(test, input, task.queries, result);
-  std::cout << (verdict.passed ? "passed" : "FAILED: " + verdict.reason) << '\n';
-  if (!verdict.passed) std::cout << verdict.details << '\n';
+  std::cout << (verdict.passed ? "passed" : "FAILED: " + terminal_safe(verdict.reason)) << '\n';
+  if (!verdict.passed) std::cout << terminal_safe_block(verdict.details, "");
   if (args.view) open_viewer(input_path);
   return verdict.passed ? kSuccess : kInvalid;
 }
@@ -104,13 +149,20 @@ int run_replay(const ReplayArgs& args) {
   const grader::RunResult result = grader::execute_task(task, yours);
   std::cout << test.id << ": " << test.title << "\nseed " << test.seed << "\ninput: " << input_path
             << '\n';
-  if (kViewer && !args.view) std::cout << "(add --view to open it in dgp-view)\n";
   print_outcomes(expected, result);
   if (validate(yours).ok()) write_mesh(yours, (dir / (test.id + ".yours.obj")).string());
   const grader::Verdict verdict = grader::judge_local_ops(test, input, expected, result, yours);
-  std::cout << (verdict.passed ? "passed" : "FAILED: " + verdict.reason) << '\n';
-  if (!verdict.passed) std::cout << verdict.details << '\n';
-  if (args.view) open_viewer(input_path);
+  std::cout << (verdict.passed ? "passed" : "FAILED: " + terminal_safe(verdict.reason)) << '\n';
+  std::string view_path = input_path;
+  if (!verdict.passed) {
+    std::cout << terminal_safe_block(verdict.details, "");
+    if (!task.operations.empty())
+      view_path = write_failing_step(test, task, input, failing_operation(expected, result), dir);
+  }
+  if (kViewer && !args.view)
+    std::cout << "(add --view to open " << (verdict.passed ? "it" : "the failing step")
+              << " in dgp-view)\n";
+  if (args.view) open_viewer(view_path);
   return verdict.passed ? kSuccess : kInvalid;
 }
 
@@ -127,11 +179,15 @@ Command add_replay_command(CLI::App& app) {
       ->check(CLI::IsMember({"student", "reference"}));
   sub->add_flag("--expected-files", args->expected_files,
                 "use tests/expected even when the reference is linked");
-  sub->add_flag("--view", args->view, "then open the input in the viewer (dgp-view)");
+  sub->add_flag("--view", args->view,
+                "then open the failing step (or the input) in the viewer (dgp-view)");
   sub->footer(
       "Writes DIR/TEST-ID.input.obj, DIR/TEST-ID.expected.obj, DIR/task.json and, when your result "
       "is\n"
       "valid, DIR/TEST-ID.yours.obj. Your function runs in this process under checked Ops.\n"
+      "A failed test also writes DIR/TEST-ID.before.obj (the mesh just before the failing\n"
+      "operation) and DIR/TEST-ID.view.json, which --view opens: dgp-view runs the test's own\n"
+      "operations and stops before the failing one, its edge or face selected.\n"
       "Exit status: 0 the test passes, 1 it fails, 2 bad input (unknown id, no expected results).");
   return {sub, [args] { return run_guarded(args->id, [&] { return run_replay(*args); }); }};
 }

@@ -12,6 +12,7 @@ add_library(dgp_viewer_core STATIC
   core/geometry_cache.cpp
   core/highlight.cpp
   core/raw.cpp
+  core/replay.cpp
   core/run.cpp
   core/scene.cpp
   core/script.cpp
@@ -19,8 +20,9 @@ add_library(dgp_viewer_core STATIC
   core/session.cpp
   core/stats.cpp
 )
+# dgp_grader_runner: a failed graded test replays its own operations as the runner does.
 target_link_libraries(dgp_viewer_core PUBLIC dgp_assignment dgp_journal dgp_mesh
-                      nlohmann_json::nlohmann_json Threads::Threads)
+                      dgp_grader_runner nlohmann_json::nlohmann_json Threads::Threads)
 
 # Debian's libimgui.a already holds the compiled GLFW and OpenGL 3 backends (the opengl3
 # one with its own GL loader); our GL calls link libGL directly (GLVND exports the core

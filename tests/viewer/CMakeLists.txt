@@ -1,7 +1,8 @@
 # Viewer tests (label "viewer"): the core without a window, then dgp-view's headless
 # scripts under a real GL context (Xvfb when there is no display).
 add_executable(viewer_core_test $<TARGET_OBJECTS:dgp_catch_main>
-  viewer_core_test.cpp viewer_session_test.cpp viewer_geometry_test.cpp viewer_script_test.cpp)
+  viewer_core_test.cpp viewer_session_test.cpp viewer_geometry_test.cpp viewer_script_test.cpp
+  viewer_replay_test.cpp)
 target_link_libraries(viewer_core_test PRIVATE dgp_viewer_core Catch2::Catch2 ${DGP_VIEWER_TRACKS})
 target_compile_definitions(viewer_core_test PRIVATE DGP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(viewer_core_test TEST_PREFIX "viewer_core_test: " PROPERTIES LABELS viewer)
@@ -11,5 +12,9 @@ target_link_libraries(viewer_pixels_test PRIVATE dgp_mesh Catch2::Catch2 PkgConf
 target_compile_definitions(viewer_pixels_test PRIVATE DGP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            DGP_VIEW="$<TARGET_FILE:dgp-view>")
 add_dependencies(viewer_pixels_test dgp-view)
+if(TARGET dgp)  # `dgp replay --view` writes the scene of a failed graded test
+  target_compile_definitions(viewer_pixels_test PRIVATE DGP="$<TARGET_FILE:dgp>")
+  add_dependencies(viewer_pixels_test dgp)
+endif()
 catch_discover_tests(viewer_pixels_test TEST_PREFIX "viewer_pixels_test: " PROPERTIES LABELS viewer
                      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -59,6 +59,13 @@ Scene parse_scene(const std::string& text, const std::string& path) {
         parse_display(value, scene.display);
       } else if (key == "algorithm") {
         scene.algorithm = parse_algorithm(value);
+      } else if (key == "replay") {
+        SceneReplay replay;
+        const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+        replay.task_path = (dir / value.at("task").get<std::string>()).string();
+        replay.stop_before = value.value("stop_before", std::size_t(0));
+        replay.track = value.value("track", replay.track);
+        scene.replay = replay;
       } else if (key == "presentation") {
         scene.display.presentation = value.get<bool>();
       } else if (key == "window") {
@@ -66,7 +73,7 @@ Scene parse_scene(const std::string& text, const std::string& path) {
         scene.height = value.at(1).get<int>();
       } else {
         throw InvalidInput("unknown key '" + key +
-                           "' (mesh, primitive, camera, display, algorithm, presentation, window)");
+                           "' (mesh, primitive, camera, display, algorithm, replay, presentation, window)");
       }
     }
   } catch (const json::exception& error) {

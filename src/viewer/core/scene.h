@@ -33,12 +33,22 @@ struct SceneAlgorithm {
   bool run = false;  // start it when the scene opens
 };
 
+// A failed graded test (`dgp replay TEST-ID --view`): its task file, whose operations are
+// run on the scene's mesh, the operation to stop before, and whose functions run.
+//   "replay": {"task": "task.json", "stop_before": 225, "track": "student"}
+struct SceneReplay {
+  std::string task_path;        // resolved against the scene file's directory
+  std::size_t stop_before = 0;  // from 1; 0 stops at the end
+  std::string track = "student";
+};
+
 struct Scene {
   std::string mesh_path;  // resolved against the scene file's directory
   std::string primitive;  // "icosphere 2", "grid 8 8", "torus 24 12", "disk 6 8"
   SceneCamera camera;
   DisplayOptions display;
   std::optional<SceneAlgorithm> algorithm;
+  std::optional<SceneReplay> replay;
   int width = 1280, height = 800;
 };
 

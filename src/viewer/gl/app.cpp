@@ -11,6 +11,7 @@
 #include "mesh/errors.h"
 #include "mesh/geometry.h"
 #include "mesh/io.h"
+#include "viewer/core/replay.h"
 #include "viewer/gl/gl.h"
 
 namespace dgp::viewer::gl {
@@ -42,6 +43,19 @@ void App::open_scene(const std::string& path) {
   resize(scene.width, scene.height);
   open_mesh(load_scene_mesh(scene), path);
   apply_camera(scene.camera, session().mesh(), camera_);
+  if (scene.replay) {
+    const grader::Task task = grader::read_task(scene.replay->task_path);
+    ui_.track = &track_named(scene.replay->track);
+    ui_.checked = true;
+    session().start_run({&replay_algorithm(task), {}, ui_.track, true});
+    // A graded test's operations end well within its time limit: wait, then stop where
+    // it failed.
+    if (session().run()) session().run()->wait(30);
+    session().poll_run();
+    const std::size_t stop = scene.replay->stop_before;
+    if (stop == 0 || !stop_before_operation(session(), task, stop)) session().seek(session().steps());
+    return;
+  }
   if (!scene.algorithm) return;
   std::vector<std::string> settings;
   for (const auto& [key, value] : scene.algorithm->parameters)

@@ -1,0 +1,64 @@
+#include "viewer/core/replay.h"
+
+#include <deque>
+#include <mutex>
+#include <stdexcept>
+
+#include "grader/runner_ops.h"
+
+namespace dgp::viewer {
+
+const Algorithm& replay_algorithm(const grader::Task& task) {
+  static std::mutex mutex;
+  static std::deque<Algorithm> made;  // a deque keeps its elements where they are
+  Algorithm algorithm;
+  algorithm.name = "replay " + task.test;
+  algorithm.description = "the operations of graded test " + task.test;
+  algorithm.test_only = true;
+  algorithm.run = [task](Ops& ops, const Parameters&) {
+    for (std::size_t k = 0; k < task.operations.size(); ++k) {
+      ops.iteration(int(k + 1));
+      const grader::Outcome outcome =
+          grader::run_operation(ops, ops.track(), ops.mesh(), task.operations[k], task, k + 1);
+      if (outcome.status != grader::OutcomeStatus::Returned &&
+          outcome.status != grader::OutcomeStatus::Refused)
+        throw std::runtime_error(outcome.message);
+    }
+  };
+  std::lock_guard lock(mutex);
+  return made.emplace_back(std::move(algorithm));
+}
+
+bool stop_before_operation(Session& session, const grader::Task& task, std::size_t number) {
+  if (number == 0 || number > task.operations.size()) {
+    session.seek(session.steps());
+    return false;
+  }
+  const std::string marker = "iteration " + std::to_string(number);
+  session.seek(session.steps());  // a reader knows the steps up to its last seek
+  for (std::size_t k = 1; k <= session.steps(); ++k) {  // steps count from 1
+    const Step& step = session.step_at(k);
+    if (step.kind != StepKind::Iteration || step.label != marker) continue;
+    session.seek(k);  // the marker's after-state: the mesh just before the operation
+    const grader::OperationSpec& op = task.operations[number - 1];
+    std::string why;
+    const auto h = grader::locate_halfedge(session.mesh(), op.from, op.to, task.locate_tolerance, why);
+    if (!h) {
+      session.say(MessageLevel::Error, "operation #" + std::to_string(number) + ": " + why);
+      return true;
+    }
+    const bool on_face = grader::takes_face(op.op);
+    const Halfedge halfedge = session.mesh().halfedge(*h);
+    session.select(on_face ? ElementRef{ElementKind::Face, halfedge.face().index()}
+                           : ElementRef{ElementKind::Edge, halfedge.edge().index()});
+    std::string text = "stopped before operation #" + std::to_string(number) + " (" +
+                       grader::describe(op) + ")";
+    if (session.run() && !session.run()->running() && !session.run()->outcome().message.empty())
+      text += "; the run ended: " + session.run()->outcome().message;
+    session.say(MessageLevel::Info, text);
+    return true;
+  }
+  return false;
+}
+
+}  // namespace dgp::viewer
