@@ -44,6 +44,7 @@ add_library(dgp_grader STATIC
   ${CMAKE_CURRENT_SOURCE_DIR}/judge_queries.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/judge_bvh.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/expected.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/refusal_rules.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/launch.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/grade.cpp
 )
@@ -61,6 +62,10 @@ endif()
 if(TARGET dgp_reference AND EXISTS ${PROJECT_SOURCE_DIR}/reference/grading/a1_hidden.cpp)
   target_sources(dgp_grader PRIVATE ${PROJECT_SOURCE_DIR}/reference/grading/a1_hidden.cpp)
   target_compile_definitions(dgp_grader PRIVATE DGP_HAVE_HIDDEN_TESTS)
+endif()
+if(TARGET dgp_reference AND EXISTS ${PROJECT_SOURCE_DIR}/reference/grading/refusal_rules.cpp)
+  target_sources(dgp_grader PRIVATE ${PROJECT_SOURCE_DIR}/reference/grading/refusal_rules.cpp)
+  target_compile_definitions(dgp_grader PRIVATE DGP_HAVE_REFUSAL_CLASSIFIER)
 endif()
 if(TARGET dgp_reference AND EXISTS ${PROJECT_SOURCE_DIR}/reference/grading/a6_hidden.cpp)
   target_sources(dgp_grader PRIVATE ${PROJECT_SOURCE_DIR}/reference/grading/a6_hidden.cpp)

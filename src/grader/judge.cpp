@@ -5,6 +5,7 @@
 #include <glm/geometric.hpp>
 
 #include "grader/raw_dump.h"
+#include "grader/refusal_rules.h"
 #include "grader/runner_ops.h"
 #include "mesh/geometry.h"
 
@@ -65,6 +66,19 @@ Verdict failed_outcome(const Outcome& yours, std::size_t k, const OperationSpec&
   }
 }
 
+// Operation k, which the reference refused, was not refused by yours: names the rule.
+Verdict missed_refusal(const TestCase& test, const Mesh& input, const Expected& expected,
+                       const Outcome& yours, std::size_t k, bool single) {
+  const std::string where = (single ? "" : "operation #" + std::to_string(k + 1) + " ") + "(" +
+                            describe(expected.operations[k]) + "): ";
+  const std::string wanted = expected_refusal(test, input, expected, k);
+  if (yours.status == OutcomeStatus::Returned)
+    return fail("did not refuse", where + wanted + ", yours " + what_returned(yours));
+  const bool threw = yours.status == OutcomeStatus::Threw;
+  return fail(threw ? "threw an exception" : "did not refuse",
+              where + wanted + ", yours did not: " + student_message(yours.message));
+}
+
 // Compares outcome k; an empty optional when it agrees with the reference's.
 std::optional<Verdict> compare_outcome(const Outcome& yours, const Outcome& expected, std::size_t k,
                                        const OperationSpec& op, bool single, double tolerance) {
@@ -113,6 +127,10 @@ Verdict judge_local_ops(const TestCase& test, const Mesh& input, const Expected&
       return fail("incomplete result",
                   "the runner reported " + std::to_string(yours.outcomes.size()) + " of " +
                       std::to_string(expected.outcomes.size()) + " operations");
+    const OutcomeStatus got = yours.outcomes[k].status;
+    if (expected.outcomes[k].status == OutcomeStatus::Refused && got != OutcomeStatus::Refused &&
+        got != OutcomeStatus::NotImplemented)
+      return missed_refusal(test, input, expected, yours.outcomes[k], k, single);
     if (auto verdict = compare_outcome(yours.outcomes[k], expected.outcomes[k], k,
                                        expected.operations[k], single, 1e3 * tolerance + 1e-12))
       return *verdict;

@@ -81,7 +81,7 @@ TEST_CASE("a refusal where the reference operated, and the converse, are named",
   r.yours.outcomes[0] = {OutcomeStatus::Returned, ReturnedElement{ElementKind::Edge, 0, {}}, ""};
   verdict = r.judge();
   CHECK(verdict.reason == "did not refuse");
-  CHECK(contains(verdict.details, "the reference refused"));
+  CHECK(contains(verdict.details, "expected a refusal (rule 1: a boundary edge), yours returned"));
 }
 
 TEST_CASE("the wrong returned element, a moved vertex and a broken mesh fail", "[grader][judge]") {
@@ -141,6 +141,7 @@ TEST_CASE("a random sequence stops at the first divergent operation", "[grader][
   CHECK(verdict.reason == "did not refuse");
   CHECK(contains(verdict.details,
                  "operation #" + std::to_string(k + 1) + " (collapse the edge between"));
+  CHECK(contains(verdict.details, "expected a refusal (rule "));  // rebuilt up to operation k
 }
 
 TEST_CASE("stubs are 'not implemented'; an exception is 'threw'", "[grader][judge][runner]") {

@@ -1,0 +1,128 @@
+// The refusal rules the feedback names (grader/refusal_rules.h): one table, and a hidden
+// classifier that names a rule exactly when the reference refuses, so "expected a refusal
+// (rule 3: the link condition)" is never a guess.
+
+#include "grader/refusal_rules.h"
+
+#include <map>
+#include <random>
+
+#include <catch2/catch.hpp>
+
+#include "assignment/track.h"
+#include "grader/judge.h"
+#include "grader/runner.h"
+#include "mesh/primitives.h"
+
+namespace dgp::grader {
+namespace {
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+// Does the reference refuse `op` at halfedge h? It runs on a copy; for a face operation
+// the face's halfedge is h first, as the runner sets it.
+bool reference_refuses(const Mesh& mesh, OpKind op, Index h) {
+  Mesh copy = mesh;
+  const Halfedge x = copy.halfedge(h);
+  const Track& reference = reference_track();
+  switch (op) {
+    case OpKind::Flip: return !reference.flip_edge(copy, x.edge());
+    case OpKind::Collapse: return !reference.collapse_edge(copy, x.edge());
+    case OpKind::Dissolve: return !reference.dissolve_edge(copy, x.edge());
+    default: x.face().set_halfedge(x); return !reference.triangulate_face(copy, x.face());
+  }
+}
+
+}  // namespace
+
+TEST_CASE("refusal rules: one table, numbered from 1 per operation", "[grader][refusal]") {
+  std::map<OpKind, int> last;
+  for (const RefusalRule& rule : refusal_rules()) {
+    CHECK(rule.number == last[rule.op] + 1);
+    last[rule.op] = rule.number;
+  }
+  CHECK(last[OpKind::Flip] == 4);
+  CHECK(last[OpKind::Collapse] == 7);
+  CHECK(rule_text(OpKind::Collapse, 3) == "rule 3: the link condition");
+  CHECK(rule_text(OpKind::Collapse, 8).empty());
+  CHECK(rule_text(OpKind::Split, 1).empty());
+}
+
+TEST_CASE("refusal rules: the classifier names a rule exactly when the reference refuses",
+          "[grader][refusal]") {
+  REQUIRE(has_refusal_classifier());
+  const std::vector<std::pair<const char*, Mesh>> meshes = {
+      {"tetrahedron", tetrahedron()}, {"cube", cube()},         {"icosphere", icosphere(1)},
+      {"grid", grid(4, 4)},           {"quad grid", grid(3, 3, false)}, {"disk", disk(2, 6)},
+      {"torus", torus(6, 4)},         {"uv sphere", uv_sphere(6, 4)},  {"cylinder", cylinder(6, 2)}};
+  std::mt19937_64 rng(7);
+  std::map<std::pair<OpKind, int>, int> seen;
+  for (const auto& [name, start] : meshes) {
+    Mesh mesh = start;
+    for (int step = 0; step < 300; ++step) {
+      const Index h = Index(std::uniform_int_distribution<std::size_t>(0, mesh.n_halfedges() - 1)(rng));
+      const OpKind op = std::array{OpKind::Flip, OpKind::Collapse, OpKind::Dissolve,
+                                   OpKind::Triangulate}[step % 4];
+      if (op == OpKind::Triangulate && mesh.halfedge(h).is_boundary()) continue;
+      if (op == OpKind::Dissolve && mesh.halfedge(h).is_boundary()) continue;  // its twin's face
+      const int rule = refusal_rule(mesh, op, h);
+      INFO(name << ", step " << step << ", " << to_string(op) << " at h" << h << ": rule " << rule);
+      CHECK((rule != 0) == reference_refuses(mesh, op, h));
+      ++seen[{op, rule}];
+      // Keep the mesh changing so later steps see other neighbourhoods.
+      if (op == OpKind::Flip && rule == 0) reference_track().flip_edge(mesh, mesh.halfedge(h).edge());
+    }
+  }
+  for (const auto& [key, count] : seen)
+    UNSCOPED_INFO(to_string(key.first) << " rule " << key.second << ": " << count);
+  CHECK(seen[{OpKind::Flip, 1}] > 0);
+  CHECK(seen[{OpKind::Flip, 3}] > 0);
+  CHECK(seen[{OpKind::Collapse, 3}] + seen[{OpKind::Collapse, 2}] > 0);
+  CHECK(seen[{OpKind::Collapse, 0}] > 0);
+}
+
+TEST_CASE("refusal rules: a missed refusal names its rule in the feedback", "[grader][refusal]") {
+  const std::map<std::string, std::string> rule_of = {
+      {"A1.flip.boundary_refused", "rule 1: a boundary edge"},
+      {"A1.flip.degree3_refused", "rule 3: "},
+      {"A1.collapse.lone_triangle_refused", "rule 1: "},
+      {"A1.collapse.link_refused", "rule 3: the link condition"},
+      {"A1.collapse.boundary_endpoints_refused", "rule 4: "},
+      {"A1.triangulate.chord_refused", "rule 1: a fan edge already exists"},
+      {"A1x.dissolve.boundary_refused", "rule 1: a boundary edge"}};
+  for (TestCase& test : catalog()) {
+    const auto it = rule_of.find(test.id);
+    if (it == rule_of.end()) continue;
+    INFO(test.id);
+    const Mesh input = make_input(test);
+    const Expected expected = compute_expected(test, input);
+    REQUIRE(expected.outcomes.front().status == OutcomeStatus::Refused);
+    RunResult yours;
+    yours.outcomes = {{OutcomeStatus::Returned, ReturnedElement{ElementKind::Edge, 0, {}}, ""}};
+    const Verdict verdict = judge_local_ops(test, input, expected, yours, input);
+    CHECK(verdict.reason == "did not refuse");
+    CHECK(contains(verdict.details, "expected a refusal (" + it->second));
+  }
+}
+
+TEST_CASE("refusal rules: a refusal broken by an invariant says what was expected",
+          "[grader][refusal]") {
+  TestCase test;
+  for (TestCase& t : catalog())
+    if (t.id == "A1.collapse.link_refused") test = t;
+  const Mesh input = make_input(test);
+  const Expected expected = compute_expected(test, input);
+  RunResult yours;
+  yours.outcomes = {{OutcomeStatus::Stopped, std::nullopt,
+                     "op #1 collapse_edge broke duplicate-edge at e11: e3 joins the same vertices"}};
+  const Verdict verdict = judge_local_ops(test, input, expected, yours, input);
+  CHECK(verdict.reason == "did not refuse");
+  CHECK(verdict.details ==
+        "(" + describe(expected.operations[0]) +
+            "): expected a refusal (rule 3: the link condition), yours did not: op #1 "
+            "collapse_edge broke duplicate-edge at e11: e3 joins the same vertices");
+}
+
+}  // namespace dgp::grader
