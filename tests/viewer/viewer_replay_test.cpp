@@ -7,6 +7,7 @@
 #include "assignment/track.h"
 #include "mesh/primitives.h"
 #include "viewer/core/replay.h"
+#include "viewer_test_support.h"
 
 using namespace dgp;
 using namespace dgp::viewer;
@@ -80,4 +81,22 @@ TEST_CASE("replay: a failing operation ends the run with the runner's message", 
   REQUIRE(stop_before_operation(s, task, 1));
   CHECK(selects(s, task.operations[0]));
   CHECK(s.message().text.find("the run ended: ") != std::string::npos);
+}
+
+TEST_CASE("replay: a flip that breaks the mesh at operation 3 is shown as Ops reports it",
+          "[viewer]") {
+  const Mesh input = icosphere(1);
+  grader::Task task = three_operations(input, "broken");
+  task.operations = {edge_op(input, grader::OpKind::Split, 5),
+                     edge_op(input, grader::OpKind::Split, 20),
+                     edge_op(input, grader::OpKind::Flip, 9)};
+  Session s{Mesh(input)};
+  run_to_end(s, task, dgp::viewer::test::broken_track());
+  CHECK(s.run()->outcome().status == RunStatus::InvariantBroken);
+  CHECK_FALSE(s.run()->outcome().culprits.empty());
+  CHECK(s.run()->outcome().operations == 3);
+  REQUIRE(stop_before_operation(s, task, 3));
+  CHECK(s.mesh().n_vertices() == input.n_vertices() + 2);
+  CHECK(selects(s, task.operations[2]));
+  CHECK(s.message().text.find("the run ended: op #3 flip_edge") != std::string::npos);
 }

@@ -8,6 +8,38 @@
 
 namespace dgp::viewer {
 
+namespace {
+
+// Operation k as the runner runs it. Ops' own operations are called directly, so that in
+// checked mode a broken invariant ends the run as Ops reports it (its elements in red);
+// the extra-credit ones go through the runner's driver, which checks them the same way.
+void run_one(Ops& ops, const grader::Task& task, std::size_t k) {
+  const grader::OperationSpec& op = task.operations[k];
+  const bool through_ops = op.op == grader::OpKind::Flip || op.op == grader::OpKind::Split ||
+                           op.op == grader::OpKind::Collapse || op.op == grader::OpKind::Triangulate;
+  if (!through_ops) {
+    const grader::Outcome outcome = grader::run_operation(ops, ops.track(), ops.mesh(), op, task, k + 1);
+    if (outcome.status != grader::OutcomeStatus::Returned &&
+        outcome.status != grader::OutcomeStatus::Refused)
+      throw std::runtime_error(outcome.message);
+    return;
+  }
+  std::string why;
+  const auto h = grader::address_operation(ops.mesh(), op, task.locate_tolerance, why);
+  if (!h)
+    throw std::runtime_error("op #" + std::to_string(k + 1) + ": cannot " + grader::describe(op) +
+                             ": " + why);
+  const Halfedge x = ops.mesh().halfedge(*h);
+  switch (op.op) {
+    case grader::OpKind::Flip: ops.flip(x.edge()); break;
+    case grader::OpKind::Split: ops.split(x.edge()); break;
+    case grader::OpKind::Collapse: ops.collapse(x.edge()); break;
+    default: ops.triangulate(x.face()); break;
+  }
+}
+
+}  // namespace
+
 const Algorithm& replay_algorithm(const grader::Task& task) {
   static std::mutex mutex;
   static std::deque<Algorithm> made;  // a deque keeps its elements where they are
@@ -18,11 +50,7 @@ const Algorithm& replay_algorithm(const grader::Task& task) {
   algorithm.run = [task](Ops& ops, const Parameters&) {
     for (std::size_t k = 0; k < task.operations.size(); ++k) {
       ops.iteration(int(k + 1));
-      const grader::Outcome outcome =
-          grader::run_operation(ops, ops.track(), ops.mesh(), task.operations[k], task, k + 1);
-      if (outcome.status != grader::OutcomeStatus::Returned &&
-          outcome.status != grader::OutcomeStatus::Refused)
-        throw std::runtime_error(outcome.message);
+      run_one(ops, task, k);
     }
   };
   std::lock_guard lock(mutex);

@@ -13,10 +13,10 @@
 
 namespace dgp::viewer {
 
-// An algorithm that runs task.operations in order as the grader's runner does
-// (grader::run_operation, checked as the task says), "iteration K" before operation K; it
-// stops, throwing the runner's message, at the first operation that threw, is not
-// implemented, broke an invariant or cannot be found. The algorithm lives as long as the
+// An algorithm that runs task.operations in order as the grader's runner does (each found
+// by position, checked when the run is), "iteration K" before operation K. It stops at
+// the first operation that throws, is not implemented, breaks an invariant (as Ops
+// reports it) or cannot be found. The algorithm lives as long as the
 // program (a run keeps a pointer to it) [O(1); its run O(operations * V)].
 const Algorithm& replay_algorithm(const grader::Task& task);
 
