@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <unistd.h>
@@ -21,6 +22,7 @@
 #include "grader/catalog.h"
 #include "grader/expected.h"
 #include "grader/judge.h"
+#include "grader/replay_step.h"
 #include "grader/runner.h"
 #include "mesh/io.h"
 #include "mesh/text.h"
@@ -52,22 +54,6 @@ constexpr const char* kViewer = nullptr;
   std::cout.flush();
   execl(kViewer, "dgp-view", path.c_str(), static_cast<char*>(nullptr));
   throw Error(std::string("--view: cannot start ") + kViewer);
-}
-
-// The operation (from 0) where yours first went wrong: the first outcome that failed or
-// differs from the reference's, else the last one (only the final mesh differs).
-std::size_t failing_operation(const grader::Expected& expected, const grader::RunResult& result) {
-  using grader::OutcomeStatus;
-  for (std::size_t k = 0; k < result.outcomes.size(); ++k) {
-    const grader::Outcome& yours = result.outcomes[k];
-    if (yours.status != OutcomeStatus::Returned && yours.status != OutcomeStatus::Refused) return k;
-    if (k >= expected.outcomes.size()) return k;
-    const grader::Outcome& reference = expected.outcomes[k];
-    if (yours.status != reference.status ||
-        (yours.element && reference.element && yours.element->kind != reference.element->kind))
-      return k;
-  }
-  return result.outcomes.empty() ? 0 : result.outcomes.size() - 1;
 }
 
 // DIR/ID.before.obj: the input after your operations before the failing one; and
@@ -157,7 +143,8 @@ int run_replay(const ReplayArgs& args) {
   if (!verdict.passed) {
     std::cout << terminal_safe_block(verdict.details, "");
     if (!task.operations.empty())
-      view_path = write_failing_step(test, task, input, failing_operation(expected, result), dir);
+      view_path = write_failing_step(test, task, input,
+                                     grader::failing_operation(test, task, input, expected, result), dir);
   }
   if (kViewer && !args.view)
     std::cout << "(add --view to open " << (verdict.passed ? "it" : "the failing step")

@@ -45,6 +45,7 @@ add_library(dgp_grader STATIC
   ${CMAKE_CURRENT_SOURCE_DIR}/judge_bvh.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/expected.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/refusal_rules.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/replay_step.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/launch.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/grade.cpp
 )

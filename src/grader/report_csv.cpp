@@ -52,7 +52,9 @@ std::string csv_field(std::string_view text) {
   // injection advice): a leading ' makes it text. Student names are folder names.
   const bool is_formula = !text.empty() && std::string_view("=+-@\t\r").find(text.front()) !=
                                                std::string_view::npos;
-  const std::string cell = (is_formula ? "'" : "") + std::string(text);
+  std::string cell;  // appended piecewise: GCC 12 -O3 warns falsely (-Wrestrict) on "'" + string
+  if (is_formula) cell += '\'';
+  cell += text;
   const bool needs_quotes = cell.find_first_of(",\"\r\n") != std::string::npos ||
                             (!cell.empty() && (cell.front() == ' ' || cell.back() == ' '));
   if (!needs_quotes) return cell;

@@ -11,7 +11,7 @@ target_link_libraries(grader_protocol_test PRIVATE dgp_grader_protocol)
 if(TARGET dgp_reference)
   dgp_add_test(grader_core_test ${CMAKE_CURRENT_SOURCE_DIR}/catalog_test.cpp
                ${CMAKE_CURRENT_SOURCE_DIR}/judge_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/grade_test.cpp
-               ${CMAKE_CURRENT_SOURCE_DIR}/refusal_rules_test.cpp)
+               ${CMAKE_CURRENT_SOURCE_DIR}/refusal_rules_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/replay_step_test.cpp)
   target_link_libraries(grader_core_test PRIVATE dgp_grader dgp_reference dgp_student)
   add_dependencies(grader_core_test dgp-runner)
   # A6 (closest-point queries) in the grader: catalog, protocol, grade() and the judge.
