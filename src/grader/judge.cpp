@@ -5,6 +5,7 @@
 #include <glm/geometric.hpp>
 
 #include "grader/raw_dump.h"
+#include "grader/refusal_rules.h"
 #include "grader/runner_ops.h"
 #include "mesh/geometry.h"
 
@@ -53,14 +54,29 @@ Verdict failed_outcome(const Outcome& yours, std::size_t k, const OperationSpec&
   const std::string where =
       single ? "" : "operation #" + std::to_string(k + 1) + " (" + describe(op) + "): ";
   switch (yours.status) {
-    case OutcomeStatus::NotImplemented: return fail("not implemented", where + yours.message);
-    case OutcomeStatus::Threw: return fail("threw an exception", where + yours.message);
+    case OutcomeStatus::NotImplemented:
+      return fail("not implemented", where + student_message(yours.message));
+    case OutcomeStatus::Threw:
+      return fail("threw an exception", where + student_message(yours.message));
     default: {
       const bool broke = yours.message.find(" broke ") != std::string::npos ||
                          yours.message.find("changed the mesh") != std::string::npos;
-      return fail(broke ? "broke an invariant" : "stopped", where + yours.message);
+      return fail(broke ? "broke an invariant" : "stopped", where + student_message(yours.message));
     }
   }
+}
+
+// Operation k, which the reference refused, was not refused by yours: names the rule.
+Verdict missed_refusal(const TestCase& test, const Mesh& input, const Expected& expected,
+                       const Outcome& yours, std::size_t k, bool single) {
+  const std::string where = (single ? "" : "operation #" + std::to_string(k + 1) + " ") + "(" +
+                            describe(expected.operations[k]) + "): ";
+  const std::string wanted = expected_refusal(test, input, expected, k);
+  if (yours.status == OutcomeStatus::Returned)
+    return fail("did not refuse", where + wanted + ", yours " + what_returned(yours));
+  const bool threw = yours.status == OutcomeStatus::Threw;
+  return fail(threw ? "threw an exception" : "did not refuse",
+              where + wanted + ", yours did not: " + student_message(yours.message));
 }
 
 // Compares outcome k; an empty optional when it agrees with the reference's.
@@ -93,6 +109,20 @@ bool all_refused(const std::vector<Outcome>& outcomes) {
 
 }  // namespace
 
+std::string student_message(std::string_view message) {
+  while (!message.empty() && (message.back() == '\n' || message.back() == '\r'))
+    message.remove_suffix(1);
+  std::size_t end = message.find('\n');
+  std::string out(message.substr(0, end));
+  while (end != std::string_view::npos) {
+    message.remove_prefix(end + 1);
+    end = message.find('\n');
+    out += "\n  | ";
+    out += message.substr(0, end);
+  }
+  return out;
+}
+
 Verdict judge_local_ops(const TestCase& test, const Mesh& input, const Expected& expected,
                         const RunResult& yours, const Mesh& your_mesh) {
   const double tolerance =
@@ -103,6 +133,10 @@ Verdict judge_local_ops(const TestCase& test, const Mesh& input, const Expected&
       return fail("incomplete result",
                   "the runner reported " + std::to_string(yours.outcomes.size()) + " of " +
                       std::to_string(expected.outcomes.size()) + " operations");
+    const OutcomeStatus got = yours.outcomes[k].status;
+    if (expected.outcomes[k].status == OutcomeStatus::Refused && got != OutcomeStatus::Refused &&
+        got != OutcomeStatus::NotImplemented)
+      return missed_refusal(test, input, expected, yours.outcomes[k], k, single);
     if (auto verdict = compare_outcome(yours.outcomes[k], expected.outcomes[k], k,
                                        expected.operations[k], single, 1e3 * tolerance + 1e-12))
       return *verdict;

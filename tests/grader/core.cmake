@@ -10,7 +10,8 @@ target_link_libraries(grader_protocol_test PRIVATE dgp_grader_protocol)
 # The judge needs the reference (instructor tree); the student release has no such test.
 if(TARGET dgp_reference)
   dgp_add_test(grader_core_test ${CMAKE_CURRENT_SOURCE_DIR}/catalog_test.cpp
-               ${CMAKE_CURRENT_SOURCE_DIR}/judge_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/grade_test.cpp)
+               ${CMAKE_CURRENT_SOURCE_DIR}/judge_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/grade_test.cpp
+               ${CMAKE_CURRENT_SOURCE_DIR}/refusal_rules_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/replay_step_test.cpp)
   target_link_libraries(grader_core_test PRIVATE dgp_grader dgp_reference dgp_student)
   add_dependencies(grader_core_test dgp-runner)
   # A6 (closest-point queries) in the grader: catalog, protocol, grade() and the judge.
@@ -48,7 +49,7 @@ dgp_grader_cli_test("grade missing runner" CODE 2 ARGS grade --runner ${grader_w
 # The instructor's tree: the stubs are still stubs, and the reference is linked.
 if(TARGET dgp_reference)
   dgp_grader_cli_test("grade student stubs" CODE 0 ARGS grade --only A1.split.*
-                      STDOUT "not implemented.*Total +0/.*replay: dgp replay A1.split")
+                      STDOUT "not implemented.*Total +0/.*replay: [.]/lab replay A1.split")
   dgp_grader_cli_test("grade --track reference" CODE 0
                       ARGS grade --track reference --only A1.collapse.* --results-json ${grader_work}/results.json
                       STDOUT "Total +[0-9]+/[0-9]+ +100.0%" NOT_STDOUT "not implemented")
