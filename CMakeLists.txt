@@ -12,6 +12,7 @@ option(DGP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer"
 option(DGP_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(DGP_BUILD_BENCH "Build the Google Benchmark programs (bench/)" OFF)
 option(DGP_BUILD_VIEWER "Build the GLFW + Dear ImGui viewer (src/viewer) when its packages are found" ON)
+option(DGP_VIEWER_PIXEL_TESTS "Test dgp-view's screenshots under Xvfb (tests/viewer)" ON)
 option(DGP_BUILD_CROSSCHECK "Build the reference-vs-OpenMesh cross-check (src/crosscheck)" ON)
 
 # Every dependency is a Debian package; nothing is vendored or downloaded.

@@ -1,11 +1,17 @@
 // dgp-view's headless scripts under a real GL context: each test writes a script, runs
-// dgp-view on it (under `xvfb-run -a` when there is no DISPLAY, so CI needs only the
-// packages) and checks the screenshots' pixels.
+// dgp-view on it in a private folder and checks the screenshots' pixels. Under ctest they
+// draw on the fixture's Xvfb server (xvfb.sh); run by hand, on $DISPLAY (or under
+// `xvfb-run -a`).
 
 #include <cstdlib>
+#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
+#include <stdlib.h>
 #include <string>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <vector>
 
 #include <stb_image.h>
@@ -42,24 +48,76 @@ Image load(const fs::path& path) {
   return image;
 }
 
-// Runs dgp-view on the script in a fresh directory; returns the exit status.
-int run_view(const std::string& name, const std::string& script, fs::path& dir) {
-  dir = fs::temp_directory_path() / ("dgp_viewer_pixels_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  std::ofstream(dir / "script.txt") << script;
+// A private folder per run (two checkouts may test at once), removed at the end unless
+// DGP_KEEP_SCREENSHOTS is set, to look at the images.
+class ScratchDir {
+ public:
+  ScratchDir() {
+    std::string pattern = (fs::temp_directory_path() / "dgp_viewer_pixels_XXXXXX").string();
+    REQUIRE(mkdtemp(pattern.data()) != nullptr);
+    path_ = pattern;
+  }
+  ~ScratchDir() {
+    std::error_code ignored;
+    if (!std::getenv("DGP_KEEP_SCREENSHOTS")) fs::remove_all(path_, ignored);
+  }
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+  const fs::path& path() const { return path_; }
+  fs::path operator/(const std::string& name) const { return path_ / name; }
+
+ private:
+  fs::path path_;
+};
+
+// The fixture's display (DGP_TEST_DISPLAY_FILE holds its number), else $DISPLAY.
+std::string test_display() {
+  if (const char* file = std::getenv("DGP_TEST_DISPLAY_FILE")) {
+    std::ifstream in(file);
+    std::string number;
+    if (!(in >> number)) {
+      throw std::runtime_error(std::string("no display number in ") + file +
+                               ": the Xvfb fixture did not start");
+    }
+    return ":" + number;
+  }
   const char* display = std::getenv("DISPLAY");
-  // Under ASan, the X and GL libraries' allocations kept until exit are not ours.
-  const std::string lsan = std::string("LSAN_OPTIONS=suppressions=") + DGP_SOURCE_DIR +
-                           "/tests/viewer/lsan.supp:print_suppressions=0 ";
-  const std::string prefix =
-      lsan + (display && *display ? "" : "xvfb-run -a -s '-screen 0 1280x800x24' ");
-  const std::string command = prefix + "'" + DGP_VIEW + "' --script '" +
-                              (dir / "script.txt").string() + "' --screenshot-dir '" +
-                              dir.string() + "' > '" + (dir / "log.txt").string() + "' 2>&1";
-  const int status = std::system(command.c_str());
-  std::ifstream log(dir / "log.txt");
-  INFO(std::string(std::istreambuf_iterator<char>(log), {}));
+  if (!display || !*display) {
+    throw std::runtime_error("no display: run through ctest (it starts Xvfb) or under xvfb-run -a");
+  }
+  return display;
+}
+
+// Runs dgp-view on the script in dir, its output in dir/log.txt; returns its exit code
+// (-1 if a signal ended it).
+int run_view(const ScratchDir& dir, const std::string& script) {
+  std::ofstream(dir / "script.txt") << script;
+  const std::string display = test_display();
+  const std::string log_path = (dir / "log.txt").string();
+  // LeakSanitizer stops the world at exit, which crashes while Mesa's llvmpipe threads run;
+  // the GL process is checked by ASan without it.
+  const char* asan = std::getenv("ASAN_OPTIONS");
+  const std::string asan_options = std::string(asan ? asan : "") + ":detect_leaks=0";
+  const pid_t child = fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    const int log = open(log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (log < 0 || dup2(log, 1) < 0 || dup2(log, 2) < 0) _exit(125);
+    setenv("DISPLAY", display.c_str(), 1);
+    setenv("ASAN_OPTIONS", asan_options.c_str(), 1);
+    const std::string script_path = (dir / "script.txt").string();
+    const std::string shots = dir.path().string();
+    execl(DGP_VIEW, "dgp-view", "--script", script_path.c_str(), "--screenshot-dir", shots.c_str(),
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int status = 0;
+  REQUIRE(waitpid(child, &status, 0) == child);
+  std::ifstream log(log_path);
+  std::string output(std::istreambuf_iterator<char>(log), {});
+  if (WIFSIGNALED(status)) output += "(ended by signal " + std::to_string(WTERMSIG(status)) + ")";
+  // Shown with the caller's check of the exit code.
+  UNSCOPED_INFO("dgp-view on " << display << " in " << dir.path().string() << ":\n" << output);
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
@@ -72,8 +130,8 @@ const std::string kGrid = "size 640 480\nprimitive grid 10 10\ncamera 0 0\n";
 }  // namespace
 
 TEST_CASE("pixels: the mesh covers the expected region", "[viewer]") {
-  fs::path dir;
-  REQUIRE(run_view("region", kGrid + "screenshot grid.png\n", dir) == 0);
+  const ScratchDir dir;
+  REQUIRE(run_view(dir, kGrid + "screenshot grid.png\n") == 0);
   const Image image = load(dir / "grid.png");
   REQUIRE(image.width == 640);
   REQUIRE(image.height == 480);
@@ -95,15 +153,13 @@ TEST_CASE("pixels: the mesh covers the expected region", "[viewer]") {
 }
 
 TEST_CASE("pixels: stepping highlights the focus, steps differ, undo is identical", "[viewer]") {
-  fs::path dir;
-  REQUIRE(run_view("stepping",
-                   kGrid + "run random_local_operations count=100 seed=3 track=reference\n"
-                           "wait\nexpect_status finished\n"
-                           "seek 4\nscreenshot step4.png\n"
-                           "seek 5\nexpect_label random\nscreenshot step5.png\n"
-                           "undo\nexpect_cursor 4\nscreenshot undo.png\n"
-                           "select f 20\nscreenshot selected.png\n",
-                   dir) == 0);
+  const ScratchDir dir;
+  REQUIRE(run_view(dir, kGrid + "run random_local_operations count=100 seed=3 track=reference\n"
+                                "wait\nexpect_status finished\n"
+                                "seek 4\nscreenshot step4.png\n"
+                                "seek 5\nexpect_label random\nscreenshot step5.png\n"
+                                "undo\nexpect_cursor 4\nscreenshot undo.png\n"
+                                "select f 20\nscreenshot selected.png\n") == 0);
   const Image a = load(dir / "step4.png"), b = load(dir / "step5.png"), c = load(dir / "undo.png");
   CHECK(a.count(kMagenta[0], kMagenta[1], kMagenta[2]) > 20);
   CHECK(b.count(kMagenta[0], kMagenta[1], kMagenta[2]) > 20);
@@ -114,13 +170,11 @@ TEST_CASE("pixels: stepping highlights the focus, steps differ, undo is identica
 }
 
 TEST_CASE("pixels: a local operation and its undo", "[viewer]") {
-  fs::path dir;
-  REQUIRE(run_view("edit",
-                   kGrid + "screenshot before.png\n"
-                           "select e 60\nop flip track=reference\nexpect_message returned\n"
-                           "select none\nscreenshot flipped.png\n"
-                           "undo\nscreenshot undone.png\n",
-                   dir) == 0);
+  const ScratchDir dir;
+  REQUIRE(run_view(dir, kGrid + "screenshot before.png\n"
+                                "select e 60\nop flip track=reference\nexpect_message returned\n"
+                                "select none\nscreenshot flipped.png\n"
+                                "undo\nscreenshot undone.png\n") == 0);
   const Image before = load(dir / "before.png"), flipped = load(dir / "flipped.png"),
               undone = load(dir / "undone.png");
   CHECK(flipped.rgba != before.rgba);
@@ -128,24 +182,20 @@ TEST_CASE("pixels: a local operation and its undo", "[viewer]") {
 }
 
 TEST_CASE("pixels: a run whose student function throws stays inspectable", "[viewer]") {
-  fs::path dir;
-  REQUIRE(run_view("throws",
-                   kGrid + "run random_local_operations track=student\nwait\n"
-                           "expect_status threw\nexpect_message not implemented\n"
-                           "end\nscreenshot threw.png\n",
-                   dir) == 0);
+  const ScratchDir dir;
+  REQUIRE(run_view(dir, kGrid + "run random_local_operations track=student\nwait\n"
+                                "expect_status threw\nexpect_message not implemented\n"
+                                "end\nscreenshot threw.png\n") == 0);
   const Image image = load(dir / "threw.png");
   CHECK(image.count(255, 255, 255) <
         std::size_t(image.width * image.height * 0.8));  // the mesh is drawn
 }
 
 TEST_CASE("pixels: a run that never ends is stepped, then cancelled", "[viewer]") {
-  fs::path dir;
-  REQUIRE(run_view("forever",
-                   kGrid + "run never_ends track=reference\nwait 0.3\nexpect_status running\n"
-                           "seek 3\nexpect_cursor 3\nscreenshot running.png\n"
-                           "cancel\nexpect_status cancelled\n",
-                   dir) == 0);
+  const ScratchDir dir;
+  REQUIRE(run_view(dir, kGrid + "run never_ends track=reference\nwait 0.3\nexpect_status running\n"
+                                "seek 3\nexpect_cursor 3\nscreenshot running.png\n"
+                                "cancel\nexpect_status cancelled\n") == 0);
   CHECK(load(dir / "running.png").count(kMagenta[0], kMagenta[1], kMagenta[2]) > 0);
 }
 
@@ -160,8 +210,8 @@ TEST_CASE("pixels: every scene opens", "[viewer]") {
               names.back() + ".png\n";
   }
   CHECK(names.size() >= 5);
-  fs::path dir;
-  REQUIRE(run_view("scenes", script, dir) == 0);
+  const ScratchDir dir;
+  REQUIRE(run_view(dir, script) == 0);
   for (const std::string& name : names) {
     INFO(name);
     const Image image = load(dir / (name + ".png"));
@@ -171,18 +221,17 @@ TEST_CASE("pixels: every scene opens", "[viewer]") {
 }
 
 TEST_CASE("pixels: a failed check exits 1, a bad script 2", "[viewer]") {
-  fs::path dir;
-  CHECK(run_view("check", kGrid + "expect_cursor 9\n", dir) == 1);
-  CHECK(run_view("bad", "fly away\n", dir) == 2);
+  // dgp-view's own exit code, with nothing between it and the test.
+  const ScratchDir dir;
+  CHECK(run_view(dir, kGrid + "expect_cursor 9\n") == 1);
+  CHECK(run_view(dir, "fly away\n") == 2);
 }
 
 TEST_CASE("pixels: side by side, student and reference, divergence marked", "[viewer]") {
-  fs::path dir;
-  REQUIRE(run_view("compare",
-                   kGrid + "compare random_local_operations count=40 seed=2\nwait\n"
-                           "expect_divergence 3\n"  // phase, iteration 1, then the stub throws
-                           "seek 2\nscreenshot both.png\n",
-                   dir) == 0);
+  const ScratchDir dir;
+  REQUIRE(run_view(dir, kGrid + "compare random_local_operations count=40 seed=2\nwait\n"
+                                "expect_divergence 3\n"  // phase, iteration 1, then the stub throws
+                                "seek 2\nscreenshot both.png\n") == 0);
   const Image image = load(dir / "both.png");
   // Both halves show a mesh.
   std::size_t left = 0, right = 0;
