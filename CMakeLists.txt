@@ -57,6 +57,11 @@ if(DGP_BUILD_VIEWER)
   endif()
 endif()
 
+# What `dgp grade` needs and nothing more (./lab's main job builds only this): dgp and the
+# runners it launches, which are dependencies of dgp_grader. Not the viewer, tests or benches.
+add_custom_target(grading)
+add_dependencies(grading dgp)
+
 if(DGP_BUILD_TESTS)
   find_package(Catch2 2.13 REQUIRED)
   enable_testing()

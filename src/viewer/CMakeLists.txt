@@ -51,8 +51,8 @@ target_link_libraries(dgp-view PRIVATE dgp_viewer_gl CLI11::CLI11 ${dgp_viewer_t
 add_executable(dgp-view-bench bench/viewer_step.cpp)
 target_link_libraries(dgp-view-bench PRIVATE dgp_viewer_core ${dgp_viewer_tracks})
 
-# `dgp replay TEST-ID --view` opens the replayed input here.
+# `dgp replay TEST-ID --view` opens the replayed input here. Not a dependency of dgp:
+# grading (./lab) builds no viewer; a full build (./lab build) does.
 if(TARGET dgp)
   target_compile_definitions(dgp PRIVATE DGP_VIEWER_PATH="$<TARGET_FILE:dgp-view>")
-  add_dependencies(dgp dgp-view)
 endif()
