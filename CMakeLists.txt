@@ -12,6 +12,7 @@ option(DGP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer"
 option(DGP_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(DGP_BUILD_BENCH "Build the Google Benchmark programs (bench/)" OFF)
 option(DGP_BUILD_VIEWER "Build the GLFW + Dear ImGui viewer (src/viewer) when its packages are found" ON)
+option(DGP_VIEWER_PIXEL_TESTS "Test dgp-view's screenshots under Xvfb (tests/viewer)" ON)
 option(DGP_BUILD_CROSSCHECK "Build the reference-vs-OpenMesh cross-check (src/crosscheck)" ON)
 
 # Every dependency is a Debian package; nothing is vendored or downloaded.
@@ -55,6 +56,11 @@ if(DGP_BUILD_VIEWER)
     message(STATUS "Viewer skipped: GLFW 3.3, OpenGL or Dear ImGui (libimgui-dev) not found")
   endif()
 endif()
+
+# What `dgp grade` needs and nothing more (./lab's main job builds only this): dgp and the
+# runners it launches, which are dependencies of dgp_grader. Not the viewer, tests or benches.
+add_custom_target(grading)
+add_dependencies(grading dgp)
 
 if(DGP_BUILD_TESTS)
   find_package(Catch2 2.13 REQUIRED)
