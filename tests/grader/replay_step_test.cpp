@@ -31,7 +31,7 @@ struct Splits {
     task.locate_tolerance = locate_tolerance(input);
     for (Index e : {0, 10, 20, 30, 40, 50, 60, 70}) {
       const Halfedge h = input.edge(e).halfedge();
-      task.operations.push_back({OpKind::Split, h.vertex().position(), h.tip().position(), {}});
+      task.operations.push_back({OpKind::Split, h.vertex().position(), h.tip().position(), {}, {}});
     }
     expected.operations = task.operations;
     expected.mesh = input;
