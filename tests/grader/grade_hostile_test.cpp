@@ -96,6 +96,17 @@ TEST_CASE("16 MiB of brackets is refused unread, deep nesting before parsing",
   CHECK(judge_peak_mib() < 300);
 }
 
+TEST_CASE("a random mesh at the size limit is judged quickly", "[grader][hostile]") {
+  const Graded graded = grade_with(attack("garbage"));
+  REQUIRE(graded.report.tests.size() == 1);
+  const TestResult& test = graded.report.tests[0];
+  INFO(test.reason << "\n" << test.output);
+  CHECK(graded.report.score() == 0);
+  CHECK(test.reason != "garbled result");  // read in full, and judged
+  CHECK(graded.seconds < 8);
+  CHECK(judge_peak_mib() < 300);
+}
+
 TEST_CASE("filling the disk stops at the task's quota", "[grader][hostile]") {
   if (sandbox_method() == SandboxMethod::RlimitsOnly) {
     WARN("skipped: rlimits alone have no disk quota (the attack would write 1 GiB)");

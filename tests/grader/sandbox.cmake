@@ -45,6 +45,15 @@ foreach(attack IN LISTS dgp_result_attacks)
 endforeach()
 add_dependencies(sandbox_test ${dgp_result_attack_targets})
 
+# And one that answers as the reference, then sends a raw dump of random records at the
+# size limit: the judge's own work on the worst input (instructor tree: it links the reference).
+if(TARGET dgp_grader_runner AND TARGET dgp_reference)
+  add_executable(dgp_hostile_result_garbage ${CMAKE_CURRENT_SOURCE_DIR}/hostile/garbage_dump.cpp)
+  target_link_libraries(dgp_hostile_result_garbage PRIVATE dgp_grader_runner dgp_reference
+                        dgp_student)
+  list(APPEND dgp_result_attack_targets dgp_hostile_result_garbage)
+endif()
+
 # grade() and grade-all against those runners, in a program of its own so that its memory
 # high-water mark is the judge's alone (instructor tree: the reference computes the expected).
 if(TARGET dgp_grader AND TARGET dgp_grader_batch AND TARGET dgp_reference)
