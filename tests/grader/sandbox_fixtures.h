@@ -83,8 +83,14 @@ inline int live_sandbox_processes() {
   for (const auto& entry : fs::directory_iterator("/proc")) {
     const auto name = entry.path().filename().string();
     if (name.find_first_not_of("0123456789") != std::string::npos) continue;
-    std::ifstream cmdline(entry.path() / "cmdline");
-    std::string arguments((std::istreambuf_iterator<char>(cmdline)), {});
+    // A process may end while it is read: the read then throws (ESRCH), and it is gone.
+    std::string arguments;
+    try {
+      std::ifstream cmdline(entry.path() / "cmdline");
+      arguments.assign(std::istreambuf_iterator<char>(cmdline), {});
+    } catch (const std::ios_base::failure&) {
+      continue;
+    }
     if (arguments.find(token + '\0') == std::string::npos) continue;
     std::ifstream status(entry.path() / "status");
     std::string line;
