@@ -107,8 +107,13 @@ Launch launch_runner(const std::filesystem::path& runner, const std::filesystem:
   // The inputs are kilobytes and a result is sent, not written: a few files' room.
   spec.limits.disk_bytes = std::size_t{64} << 20;
   const SandboxOutcome outcome = run_sandboxed(spec);
-  Launch launch{outcome.exited_cleanly(), outcome.describe(),       outcome.output,
-                outcome.result,           outcome.result_too_large, outcome.wall_seconds};
+  Launch launch;
+  launch.exited_cleanly = outcome.exited_cleanly();
+  launch.describe = outcome.describe();
+  launch.output = outcome.output;
+  launch.result = outcome.result;
+  launch.result_too_large = outcome.result_too_large;
+  launch.seconds = outcome.wall_seconds;
   return launch;
 #else
   return fork_exec(runner, folder, timeout_seconds, result_bytes);
