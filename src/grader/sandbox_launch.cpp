@@ -65,6 +65,12 @@ void add_system_binds(std::vector<std::string>& args) {
   args.insert(args.end(), {"--proc", "/proc", "--dev", "/dev"});
 }
 
+// Without root, bwrap's own root and /dev belong to the user running it: read-only once
+// set up, or they would be writable without a quota. (The binds and /tmp stay as made.)
+void add_read_only_root(std::vector<std::string>& args) {
+  args.insert(args.end(), {"--remount-ro", "/", "--remount-ro", "/dev"});
+}
+
 // The program inside a private folder's sandbox: a copy in /tmp, beside the folder.
 constexpr const char* kPrivateBin = "/tmp/bin";
 std::string private_program(const SandboxSpec& spec) {
@@ -84,6 +90,7 @@ void add_private_folder(std::vector<std::string>& args, const SandboxSpec& spec,
     args.insert(args.end(), {"--perms", "0444", "--file", std::to_string(kFirstInputFd + int(k)),
                              folder + "/" + spec.inputs[k]});
   }
+  add_read_only_root(args);
   args.insert(args.end(), {"--chdir", folder, "--"});
 }
 
@@ -132,7 +139,9 @@ std::vector<std::string> bwrap_args(const SandboxSpec& spec, int uid, std::size_
   }
   const std::string work = spec.work_dir.string();
   add_parents(args, spec.work_dir, made);
-  args.insert(args.end(), {"--bind", work, work, "--chdir", work, "--"});
+  args.insert(args.end(), {"--bind", work, work});
+  add_read_only_root(args);
+  args.insert(args.end(), {"--chdir", work, "--"});
   return args;
 }
 

@@ -146,7 +146,8 @@ TEST_CASE("grade-all: a student cannot take a classmate's result", "[grader][hos
   fs::remove_all(root);
 }
 
-TEST_CASE("a failed build leaves no temporary grading folder", "[grader][hostile]") {
+TEST_CASE("a failed build or an exception leaves no temporary grading folder",
+          "[grader][hostile]") {
   const fs::path tmp = scratch("tmpdir");
   const fs::path submission = tmp.parent_path() / "broken-submission";
   fs::create_directories(submission / "student");
@@ -158,6 +159,12 @@ TEST_CASE("a failed build leaves no temporary grading folder", "[grader][hostile
   options.only = "A1.flip.interior";
   options.submission = submission;
   const GradeReport report = grade(options);
+  // And grading that throws (no stored expected result to judge against).
+  GradeOptions throwing;
+  throwing.only = "A1.flip.interior";
+  throwing.expected_from_files = true;
+  throwing.expected_dir = submission;  // holds no expected results
+  CHECK_THROWS(grade(throwing));
   if (saved) {
     setenv("TMPDIR", previous.c_str(), 1);
   } else {
