@@ -96,6 +96,17 @@ TEST_CASE("16 MiB of brackets is refused unread, deep nesting before parsing",
   CHECK(judge_peak_mib() < 300);
 }
 
+TEST_CASE("a random mesh at the size limit is judged quickly", "[grader][hostile]") {
+  const Graded graded = grade_with(attack("garbage"));
+  REQUIRE(graded.report.tests.size() == 1);
+  const TestResult& test = graded.report.tests[0];
+  INFO(test.reason << "\n" << test.output);
+  CHECK(graded.report.score() == 0);
+  CHECK(test.reason != "garbled result");  // read in full, and judged
+  CHECK(graded.seconds < 8);
+  CHECK(judge_peak_mib() < 300);
+}
+
 TEST_CASE("filling the disk stops at the task's quota", "[grader][hostile]") {
   if (sandbox_method() == SandboxMethod::RlimitsOnly) {
     WARN("skipped: rlimits alone have no disk quota (the attack would write 1 GiB)");
@@ -135,7 +146,8 @@ TEST_CASE("grade-all: a student cannot take a classmate's result", "[grader][hos
   fs::remove_all(root);
 }
 
-TEST_CASE("a failed build leaves no temporary grading folder", "[grader][hostile]") {
+TEST_CASE("a failed build or an exception leaves no temporary grading folder",
+          "[grader][hostile]") {
   const fs::path tmp = scratch("tmpdir");
   const fs::path submission = tmp.parent_path() / "broken-submission";
   fs::create_directories(submission / "student");
@@ -147,6 +159,12 @@ TEST_CASE("a failed build leaves no temporary grading folder", "[grader][hostile
   options.only = "A1.flip.interior";
   options.submission = submission;
   const GradeReport report = grade(options);
+  // And grading that throws (no stored expected result to judge against).
+  GradeOptions throwing;
+  throwing.only = "A1.flip.interior";
+  throwing.expected_from_files = true;
+  throwing.expected_dir = submission;  // holds no expected results
+  CHECK_THROWS(grade(throwing));
   if (saved) {
     setenv("TMPDIR", previous.c_str(), 1);
   } else {
