@@ -58,7 +58,7 @@ void add_core(std::vector<TestCase>& tests) {
                "most 1.5 times the reference's CPU time",
                O::Flip, 4, jittered_by_seed([] { return grid(150, 150); }),
                {{O::Flip, 1}, {O::Split, 1}}, 2000),
-      Visibility::Hidden, 60);
+      Visibility::Hidden, 30);
   cost.cost_factor = 1.5;
   tests.push_back(std::move(cost));
 }

@@ -63,7 +63,7 @@ glm::dvec3 random_point(Rng& rng, double extent) {
 
 QueryItem triangle_query(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b,
                          const glm::dvec3& c) {
-  return {QueryKind::Triangle, p, glm::dvec3(0.0), a, b, c, 0};
+  return {QueryKind::Triangle, p, glm::dvec3(0.0), a, b, c};
 }
 
 // `count` items made by `make(rng, k)`, seeded by the test.
@@ -109,7 +109,7 @@ QueryItem feature_query(Rng& rng, std::size_t k) {
 
 QueryItem ray_query(const glm::dvec3& o, const glm::dvec3& d, const glm::dvec3& a,
                     const glm::dvec3& b, const glm::dvec3& c) {
-  return {QueryKind::Ray, o, d, a, b, c, 0};
+  return {QueryKind::Ray, o, d, a, b, c};
 }
 
 // Rays aimed at a random point of the plane near the triangle: about half hit.
@@ -152,7 +152,7 @@ void add_triangle(std::vector<TestCase>& tests) {
                  K::Refusal, 2, fixed(single_triangle), [](const Mesh&, std::uint64_t) {
                    return std::vector<QueryItem>{{QueryKind::BadInput, glm::dvec3(0.0),
                                                   glm::dvec3(0.0), glm::dvec3(0, 0, 0),
-                                                  glm::dvec3(1, 0, 0), glm::dvec3(0, 1, 0), 0}};
+                                                  glm::dvec3(1, 0, 0), glm::dvec3(0, 1, 0)}};
                  }));
 }
 

@@ -97,14 +97,7 @@ std::string check_ray(const QueryAnswer& a, const QueryItem& q) {
   return "hit at t = " + num(a.t) + ", expected t = " + num(want->t);
 }
 
-std::string check_timing(const QueryAnswer& a, const TestCase& test) {
-  if (!std::isfinite(a.ratio) || a.ratio < test.min_speedup)
-    return "the BVH query was " + num(a.ratio) +
-           " times as fast as the naive one, expected at least " + num(test.min_speedup);
-  return "";
-}
-
-std::string check_answer(const TestCase& test, const QueryItem& q, const QueryAnswer& a,
+std::string check_answer(const QueryItem& q, const QueryAnswer& a,
                          const Mesh& input, const RunResult& yours,
                          std::optional<query::TriangleBvh>& oracle, double mesh_tol) {
   if (q.kind == QueryKind::BadInput) {
@@ -131,7 +124,6 @@ std::string check_answer(const TestCase& test, const QueryItem& q, const QueryAn
       return problems.empty() ? "" : "the BVH is not valid: " + problems.front();
     }
     case QueryKind::Ray: return check_ray(a, q);
-    case QueryKind::Timing: return check_timing(a, test);
     case QueryKind::BadInput: break;
   }
   return "";
@@ -140,7 +132,6 @@ std::string check_answer(const TestCase& test, const QueryItem& q, const QueryAn
 const char* reason_for(QueryKind kind) {
   switch (kind) {
     case QueryKind::BuildBvh: return "invalid BVH";
-    case QueryKind::Timing: return "too slow";
     case QueryKind::BadInput: return "accepted bad input";
     case QueryKind::Ray: return "wrong hit";
     default: return "wrong closest point";
@@ -149,7 +140,7 @@ const char* reason_for(QueryKind kind) {
 
 }  // namespace
 
-Verdict judge_queries(const TestCase& test, const Mesh& input, const std::vector<QueryItem>& items,
+Verdict judge_queries(const TestCase&, const Mesh& input, const std::vector<QueryItem>& items,
                       const RunResult& yours) {
   const double mesh_tol = 1e-9 * std::max(bounding_box(input).diagonal(), 1e-300);
   std::optional<query::TriangleBvh> oracle;
@@ -162,7 +153,7 @@ Verdict judge_queries(const TestCase& test, const Mesh& input, const std::vector
     const std::string where = "query #" + std::to_string(k + 1) + " (" + describe(items[k]) + "): ";
     if (a.status == OutcomeStatus::NotImplemented)
       return fail("not implemented", where + a.message);
-    const std::string problem = check_answer(test, items[k], a, input, yours, oracle, mesh_tol);
+    const std::string problem = check_answer(items[k], a, input, yours, oracle, mesh_tol);
     if (problem.empty()) continue;
     const bool threw = a.status != OutcomeStatus::Returned && items[k].kind != QueryKind::BadInput;
     return fail(threw ? "threw an exception" : reason_for(items[k].kind), where + problem);

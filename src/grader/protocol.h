@@ -49,14 +49,13 @@ const char* to_string(OutcomeStatus status);  // "returned", "refused", "threw",
 // Triangle: closest_point_on_triangle(p, a, b, c); Mesh: closest_point_on_mesh(input, p);
 // Bvh: closest_point_bvh(input, bvh, p) with the runner's one build_bvh(input); BuildBvh:
 // that build alone (its nodes are reported); Ray: ray_triangle_intersect(p, d, a, b, c);
-// BadInput: closest_point_on_triangle with a NaN coordinate (must throw InvalidInput);
-// Timing: `count` naive and BVH queries at points spread over the input's box, timed.
-enum class QueryKind { Triangle, Mesh, Bvh, BuildBvh, Ray, BadInput, Timing };
+// BadInput: closest_point_on_triangle with a NaN coordinate (must throw InvalidInput).
+// Nothing is timed here: the judge times whole runs from outside (timing.h).
+enum class QueryKind { Triangle, Mesh, Bvh, BuildBvh, Ray, BadInput };
 const char* to_string(QueryKind kind);  // "triangle", "mesh", ...
 struct QueryItem {
   QueryKind kind = QueryKind::Triangle;
   glm::dvec3 p{0.0}, d{0.0}, a{0.0}, b{0.0}, c{0.0};
-  std::size_t count = 0;
   bool operator==(const QueryItem&) const = default;
 };
 // "the closest point to (..) on triangle (..), (..), (..)", "the ray from (..) along (..) ..."
@@ -71,7 +70,6 @@ struct QueryAnswer {
   Index face = kNoIndex;
   bool hit = false;  // Ray
   double t = 0, u = 0, v = 0;
-  double ratio = 0;  // Timing: naive seconds / BVH seconds
   std::string message;
   bool operator==(const QueryAnswer&) const = default;
 };

@@ -13,8 +13,8 @@ namespace {
 
 using nlohmann::json;
 
-constexpr std::array<const char*, 7> kKinds = {"triangle", "mesh",      "bvh",   "build_bvh",
-                                               "ray",      "bad_input", "timing"};
+constexpr std::array<const char*, 6> kKinds = {"triangle", "mesh", "bvh",
+                                               "build_bvh", "ray", "bad_input"};
 constexpr std::size_t kMaxNodes = std::size_t{4} << 20;
 
 std::string format(const glm::dvec3& p) {
@@ -45,8 +45,7 @@ json answer_to_json(const QueryAnswer& a) {
             {"hit", a.hit},
             {"t", a.t},
             {"u", a.u},
-            {"v", a.v},
-            {"ratio", a.ratio}};
+            {"v", a.v}};
   if (a.invalid_input) j["invalid_input"] = true;
   if (!a.message.empty()) j["message"] = a.message;
   return j;
@@ -74,7 +73,6 @@ QueryAnswer answer_from_json(const json& j) {
   a.face = index_from(member(j, "face"));
   a.hit = member(j, "hit").get<bool>();
   a.t = number(j, "t"), a.u = number(j, "u"), a.v = number(j, "v");
-  a.ratio = number(j, "ratio");
   a.invalid_input = j.value("invalid_input", false);
   if (j.contains("message")) a.message = j["message"].get<std::string>().substr(0, 4000);
   return a;
@@ -114,7 +112,6 @@ std::string describe(const QueryItem& item) {
       return "the ray from " + format(item.p) + " along " + format(item.d) + " and triangle " +
              triangle;
     case QueryKind::BadInput: return "closest_point_on_triangle with a NaN coordinate";
-    case QueryKind::Timing: return std::to_string(item.count) + " naive and BVH queries, timed";
   }
   return "?";
 }
@@ -127,8 +124,7 @@ json queries_to_json(const std::vector<QueryItem>& items) {
                     {"d", to_json(q.d)},
                     {"a", to_json(q.a)},
                     {"b", to_json(q.b)},
-                    {"c", to_json(q.c)},
-                    {"count", q.count}});
+                    {"c", to_json(q.c)}});
   }
   return list;
 }
@@ -149,8 +145,6 @@ std::vector<QueryItem> queries_from_json(const json& j) {
     item.a = position_from_json(member(q, "a"), "a");
     item.b = position_from_json(member(q, "b"), "b");
     item.c = position_from_json(member(q, "c"), "c");
-    item.count = member(q, "count").get<std::size_t>();
-    if (item.count > 100000) throw InvalidInput("a timing count over 100000");
     items.push_back(item);
   }
   return items;

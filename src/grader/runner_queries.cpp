@@ -1,7 +1,6 @@
 // The runner's A6 side: each query item through the track's query functions. Everything
 // the student's code does becomes an answer; the judge decides what is right.
 
-#include <chrono>
 #include <cmath>
 #include <exception>
 #include <limits>
@@ -13,8 +12,6 @@
 
 namespace dgp::grader {
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 QueryAnswer from_point(const ClosestPoint& found) {
   QueryAnswer answer;
@@ -33,39 +30,6 @@ ReportedBvh report(const Bvh& bvh) {
   }
   reported.faces = bvh.faces;
   return reported;
-}
-
-// Points spread over the (slightly grown) box of the mesh, the same on every run.
-std::vector<glm::dvec3> timing_points(const Mesh& mesh, std::size_t count) {
-  const BoundingBox box = bounding_box(mesh);
-  const glm::dvec3 size = box.max - box.min;
-  std::vector<glm::dvec3> points;
-  std::uint64_t state = 88172645463325252ull;
-  auto next = [&state] {  // xorshift: cheap, fixed, no <random> state to seed
-    state ^= state << 13, state ^= state >> 7, state ^= state << 17;
-    return double(state >> 11) / double(std::uint64_t{1} << 53);
-  };
-  for (std::size_t k = 0; k < count; ++k)
-    points.push_back(box.min - 0.25 * size + 1.5 * glm::dvec3(next(), next(), next()) * size);
-  return points;
-}
-
-// Naive seconds over BVH seconds for the same points; the answers are summed so neither
-// loop can be optimised away.
-QueryAnswer time_queries(const Track& track, const Mesh& mesh, const Bvh& bvh, std::size_t count) {
-  const std::vector<glm::dvec3> points = timing_points(mesh, count);
-  double sum_naive = 0, sum_bvh = 0;
-  const auto start = Clock::now();
-  for (const glm::dvec3& p : points) sum_naive += track.closest_point_on_mesh(mesh, p).distance;
-  const auto middle = Clock::now();
-  for (const glm::dvec3& p : points) sum_bvh += track.closest_point_bvh(mesh, bvh, p).distance;
-  const auto end = Clock::now();
-  QueryAnswer answer;
-  const double naive = std::chrono::duration<double>(middle - start).count();
-  const double fast = std::chrono::duration<double>(end - middle).count();
-  answer.ratio = naive / std::max(fast, 1e-9);
-  answer.distance = sum_naive - sum_bvh;  // 0 when both agree (a hint, not judged)
-  return answer;
 }
 
 QueryAnswer answer(const QueryItem& q, const Track& track, const Mesh& mesh,
@@ -93,7 +57,6 @@ QueryAnswer answer(const QueryItem& q, const Track& track, const Mesh& mesh,
       const glm::dvec3 nan(std::numeric_limits<double>::quiet_NaN(), 0, 0);
       return from_point(track.closest_point_on_triangle(nan, q.a, q.b, q.c));
     }
-    case QueryKind::Timing: return time_queries(track, mesh, built(), q.count);
   }
   return {};
 }

@@ -166,15 +166,6 @@ TEST_CASE("A6 judge: one wrong answer is caught by each kind", "[grader][A6][jud
     a.result.answers[0] = QueryAnswer{};
     CHECK(judged(a).reason == "accepted bad input");
   }
-  SECTION("timing: a BVH only twice as fast as the naive query") {
-    Answered a = answered("A6.bvh.timing_ratio");
-    INFO("measured ratio " << a.result.answers[0].ratio);
-    REQUIRE(judged(a).passed);
-    a.result.answers[0].ratio = 2;
-    CHECK(judged(a).reason == "too slow");
-    a.result.answers[0].ratio = std::numeric_limits<double>::quiet_NaN();
-    CHECK(judged(a).reason == "too slow");
-  }
   SECTION("a runner that answered fewer queries than asked") {
     Answered a = answered("A6.ray.degenerate");
     a.result.answers.pop_back();
