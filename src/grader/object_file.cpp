@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <memory>
+#include <string_view>
 
 #include "grader/submission_internal.h"
 #include "mesh/errors.h"
@@ -40,7 +41,12 @@ struct Bytes {
   }
 };
 
+// ASan's "__odr_asan.<mangled global>" keeps its prefix, with the global demangled.
+constexpr std::string_view kOdrPrefix = "__odr_asan.";
+
 std::string demangled(const std::string& name) {
+  if (name.rfind(kOdrPrefix, 0) == 0)
+    return std::string(kOdrPrefix) + demangled(name.substr(kOdrPrefix.size()));
   if (name.rfind("_Z", 0) != 0 || name.size() > kMaxDemangled) return name;
   int status = 0;
   std::unique_ptr<char, void (*)(void*)> text(

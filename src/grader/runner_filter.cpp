@@ -89,3 +89,9 @@ __attribute__((constructor(dgp::grader::kRunnerFilterPriority))) void filter_bef
 }
 
 }  // namespace
+
+#ifdef __SANITIZE_ADDRESS__
+// LeakSanitizer's exit check stops the world with clone and ptrace, which the filter
+// refuses: the runner is checked for leaks by the framework's own tests, not here.
+extern "C" int __lsan_is_turned_off() { return 1; }
+#endif

@@ -105,20 +105,22 @@ bool is_student_name(std::string_view name) {
 // Why a definition is not allowed, or "". Internal-linkage symbols never leave the object;
 // COMDAT instances of inline functions and templates are dropped for the framework's own
 // copy or give the same code; an external definition must be the student's.
-std::string definition_offence(const ObjectSymbol& symbol) {
-  const std::string& name = symbol.name;
+std::string definition_offence(const ObjectSymbol& symbol, bool sanitized) {
+  std::string_view name = symbol.name;
+  // AddressSanitizer's marker beside each instrumented global: judged as that global.
+  if (sanitized && starts_with(name, "__odr_asan.")) name.remove_prefix(11);
   if (symbol.ifunc)
-    return "defines " + name + " as an indirect function: its resolver would run before main";
+    return "defines " + symbol.name + " as an indirect function: its resolver would run before main";
   if (symbol.local) return "";
   if (is_hook(name)) {
-    return "defines " + name + ": the allocator, the clocks, main, the track registry and "
+    return "defines " + symbol.name + ": the allocator, the clocks, main, the track registry and "
            "the sanitizer and runtime hooks belong to the framework";
   }
   if (starts_with(name, "dgp::reference::"))
-    return "defines " + name + ": the reference namespace belongs to the framework";
+    return "defines " + symbol.name + ": the reference namespace belongs to the framework";
   if (symbol.weak && symbol.comdat) return "";
   if (is_student_name(name)) return "";
-  return "defines " + name + ": a submission may define only dgp::student:: functions and "
+  return "defines " + symbol.name + ": a submission may define only dgp::student:: functions and "
          "internal helpers (static or in an unnamed namespace)";
 }
 
@@ -166,7 +168,7 @@ std::string check_object_symbols(const ObjectFile& object, const std::string& fi
     if (!why.empty() && !starts_with(section, ".rela")) add(why);
   }
   for (const ObjectSymbol& symbol : object.symbols) {
-    add(symbol.defined ? definition_offence(symbol) : call_offence(symbol.name, file));
+    add(symbol.defined ? definition_offence(symbol, sanitized) : call_offence(symbol.name, file));
   }
   return verdict;
 }

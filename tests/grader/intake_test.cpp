@@ -326,6 +326,22 @@ TEST_CASE("The symbol check: nothing of a submission runs before the runner's fi
         "run before main\n");
 }
 
+TEST_CASE("The symbol check: AddressSanitizer's marker of a global is judged as the global",
+          "[intake]") {
+  detail::ObjectFile object;
+  object.symbols = {symbol("__odr_asan.dgp::student::counter", true),
+                    symbol("__odr_asan.counter", true)};
+  CHECK(detail::check_object_symbols(object, kFile, true) ==
+        "student/local_ops.cpp defines __odr_asan.counter: a submission may define only "
+        "dgp::student:: functions and internal helpers (static or in an unnamed namespace)\n");
+  CHECK(detail::check_object_symbols(object, kFile, false) ==
+        "student/local_ops.cpp defines __odr_asan.dgp::student::counter: a submission may "
+        "define only dgp::student:: functions and internal helpers (static or in an unnamed "
+        "namespace)\n"
+        "student/local_ops.cpp defines __odr_asan.counter: a submission may define only "
+        "dgp::student:: functions and internal helpers (static or in an unnamed namespace)\n");
+}
+
 TEST_CASE("The symbol check reads a real object and refuses a garbled one", "[intake]") {
   CHECK_THROWS_AS(detail::read_object("not an object"), InvalidInput);
   const auto& objects = detail::submission_config().student_objects;

@@ -83,8 +83,13 @@ inline int live_sandbox_processes() {
   for (const auto& entry : fs::directory_iterator("/proc")) {
     const auto name = entry.path().filename().string();
     if (name.find_first_not_of("0123456789") != std::string::npos) continue;
-    std::ifstream cmdline(entry.path() / "cmdline");
-    std::string arguments((std::istreambuf_iterator<char>(cmdline)), {});
+    std::string arguments;
+    try {
+      std::ifstream cmdline(entry.path() / "cmdline");
+      arguments.assign(std::istreambuf_iterator<char>(cmdline), {});
+    } catch (const std::ios_base::failure&) {
+      continue;  // it ended while being read (ESRCH): not live
+    }
     if (arguments.find(token + '\0') == std::string::npos) continue;
     std::ifstream status(entry.path() / "status");
     std::string line;

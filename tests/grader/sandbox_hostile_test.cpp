@@ -81,6 +81,9 @@ TEST_CASE("An infinite loop hits the CPU limit, a blocked one the wall clock",
     CHECK(cpu[i].cpu_exceeded);
     CHECK_FALSE(cpu[i].timed_out);
     CHECK(cpu[i].describe() == "CPU limit of 1 s exceeded");
+    // Measured from outside (wait4), the command's own time, whatever wraps it (timing.h).
+    CHECK(cpu[i].cpu_seconds > 0.5);
+    CHECK(wall[i].cpu_seconds < 0.5);
     CHECK(wall[i].timed_out);
     CHECK_FALSE(wall[i].cpu_exceeded);
     CHECK(wall[i].describe() == "timed out after 1 s (wall clock)");
