@@ -87,6 +87,18 @@ TEST_CASE("The manifest lists the student sources", "[intake]") {
   }
 }
 
+TEST_CASE("The submission runner links no reference code", "[intake]") {
+  const auto& config = detail::submission_config();
+  std::vector<std::string> inputs = config.main_objects;
+  inputs.insert(inputs.end(), config.link_inputs.begin(), config.link_inputs.end());
+  inputs.insert(inputs.end(), config.student_objects.begin(), config.student_objects.end());
+  for (const auto& input : inputs) {
+    INFO(input);
+    CHECK(input.find("dgp_reference") == std::string::npos);
+    CHECK(input.find("/reference/") == std::string::npos);
+  }
+}
+
 TEST_CASE("A folder holding the stubs builds a runner, ignoring everything else", "[intake]") {
   TempDir dir;
   const auto folder = folder_with(dir, "");
