@@ -87,6 +87,18 @@ TEST_CASE("The manifest lists the student sources", "[intake]") {
   }
 }
 
+TEST_CASE("The submission runner links no reference code", "[intake]") {
+  const auto& config = detail::submission_config();
+  std::vector<std::string> inputs = config.main_objects;
+  inputs.insert(inputs.end(), config.link_inputs.begin(), config.link_inputs.end());
+  inputs.insert(inputs.end(), config.student_objects.begin(), config.student_objects.end());
+  for (const auto& input : inputs) {
+    INFO(input);
+    CHECK(input.find("dgp_reference") == std::string::npos);
+    CHECK(input.find("/reference/") == std::string::npos);
+  }
+}
+
 TEST_CASE("A folder holding the stubs builds a runner, ignoring everything else", "[intake]") {
   TempDir dir;
   const auto folder = folder_with(dir, "");
@@ -324,6 +336,22 @@ TEST_CASE("The symbol check: nothing of a submission runs before the runner's fi
         "(.init_array.00101): it could run before the runner's sandbox filter\n"
         "student/local_ops.cpp defines resolve_me as an indirect function: its resolver would "
         "run before main\n");
+}
+
+TEST_CASE("The symbol check: AddressSanitizer's marker of a global is judged as the global",
+          "[intake]") {
+  detail::ObjectFile object;
+  object.symbols = {symbol("__odr_asan.dgp::student::counter", true),
+                    symbol("__odr_asan.counter", true)};
+  CHECK(detail::check_object_symbols(object, kFile, true) ==
+        "student/local_ops.cpp defines __odr_asan.counter: a submission may define only "
+        "dgp::student:: functions and internal helpers (static or in an unnamed namespace)\n");
+  CHECK(detail::check_object_symbols(object, kFile, false) ==
+        "student/local_ops.cpp defines __odr_asan.dgp::student::counter: a submission may "
+        "define only dgp::student:: functions and internal helpers (static or in an unnamed "
+        "namespace)\n"
+        "student/local_ops.cpp defines __odr_asan.counter: a submission may define only "
+        "dgp::student:: functions and internal helpers (static or in an unnamed namespace)\n");
 }
 
 TEST_CASE("The symbol check reads a real object and refuses a garbled one", "[intake]") {
