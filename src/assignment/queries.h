@@ -9,7 +9,10 @@
 // - Positions are glm::dvec3; a coordinate that is NaN or infinite is bad input: throw
 //   dgp::InvalidInput naming the function.
 // - Degenerate triangles (zero area: collinear or repeated corners, or a single point) are
-//   valid input: a degenerate triangle is the union of its three sides.
+//   valid input: a degenerate triangle is the union of its three sides. "Zero area" is
+//   relative, so it depends on neither scale nor position: |ab x ac| <= 1e-14 |longest
+//   side|^2 (the framework's threshold; a triangle far from it either way is judged
+//   strictly). A ray never hits a zero-area triangle, and no answer is ever NaN.
 // - Mesh queries require a mesh with at least one face, every face a triangle; otherwise
 //   throw InvalidInput. Ties between faces may be broken either way: the grader compares
 //   distances, and checks that the point lies on the face returned.
@@ -66,8 +69,11 @@ using ClosestPointOnTriangle = ClosestPoint(const glm::dvec3& p, const glm::dvec
 using ClosestPointOnMesh = ClosestPoint(const Mesh& mesh, const glm::dvec3& p);
 
 // A BVH over the faces of a triangle mesh (§4: leaves of at most 8 faces, split at the
-// median of the face centroids along the longest axis). \throw InvalidInput for a mesh
-// without faces or a non-triangle face [O(F log F)]. [handout A6 §4]
+// median of the face centroids along the axis they spread most). The grader accepts any
+// valid tree: each face in exactly one leaf, leaves of 1 to 8 faces, every box holding its
+// triangles' corners and its children's boxes; the split rule is what makes it fast
+// (graded by timing). \throw InvalidInput for a mesh without faces or a non-triangle face
+// [O(F log F)]. [handout A6 §4]
 using BuildBvh = Bvh(const Mesh& mesh);
 
 // The same answer as closest_point_on_mesh (equal distance), found through `bvh` (built by
@@ -78,8 +84,9 @@ using BuildBvh = Bvh(const Mesh& mesh);
 using ClosestPointBvh = ClosestPoint(const Mesh& mesh, const Bvh& bvh, const glm::dvec3& p);
 
 // Möller–Trumbore: where the ray origin + t * direction, t >= 0, meets triangle (a, b, c)
-// (edges included; either side), or nullopt when it misses, is parallel to the triangle's
-// plane or the triangle has zero area. \throw InvalidInput for a non-finite coordinate or
+// (edges and corners included, and t = 0: a ray starting on the triangle hits it at its
+// origin; either side), or nullopt when it misses, is parallel to the triangle's plane or
+// the triangle has zero area. \throw InvalidInput for a non-finite coordinate or
 // a zero direction [O(1)]. [handout A6 §6]
 using RayTriangleIntersect = std::optional<TriangleHit>(const glm::dvec3& origin,
                                                         const glm::dvec3& direction,

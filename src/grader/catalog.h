@@ -56,6 +56,9 @@ struct TestCase {
   // `make_operations` and `random` are unused. Reference-free, like make_mesh.
   std::function<std::vector<QueryItem>(const Mesh& input, std::uint64_t seed)> make_queries;
   double min_speedup = 10;  // A6 timing: naive time / BVH time at least this
+  // A6 rays with exactly representable inputs: a hit on an edge or a corner must be
+  // reported (edges are part of the triangle), without the usual near-edge leniency.
+  bool exact_edges = false;
 };
 
 // Every test of this build: A1's visible tests, the hidden ones when the build has them

@@ -77,7 +77,7 @@ std::string check_mesh_point(const QueryAnswer& a, const QueryItem& q, const Mes
   return check_point(a, q.p, oracle.closest_point(q.p).distance, corners(input, a.face), tol);
 }
 
-std::string check_ray(const QueryAnswer& a, const QueryItem& q) {
+std::string check_ray(const QueryAnswer& a, const QueryItem& q, bool exact_edges) {
   const Corners t{q.a, q.b, q.c};
   const double tol = 1e-9 * diagonal_of({q.p, q.a, q.b, q.c, q.p + q.d});
   const auto want = query::intersect_ray_triangle(query::Ray{q.p, q.d}, q.a, q.b, q.c);
@@ -91,9 +91,14 @@ std::string check_ray(const QueryAnswer& a, const QueryItem& q) {
     if (a.hit && !on_triangle) return "hit at t = " + num(a.t) + ", expected a miss";
     return "";
   }
-  if (!a.hit) return want->is_near_edge ? "" : "missed, expected a hit at t = " + num(want->t);
+  const bool lenient = want->is_near_edge && !exact_edges;
+  if (!a.hit)
+    return lenient ? ""
+                   : "missed, expected a hit at t = " + num(want->t) +
+                         (exact_edges ? " (edges and corners belong to the triangle)" : "");
+  if (!finite(at)) return "hit at t = " + num(a.t) + ", expected t = " + num(want->t);
   if (glm::length(at - q.p - want->t * q.d) <= tol) return "";
-  if (want->is_near_edge && on_triangle) return "";
+  if (lenient && on_triangle) return "";
   return "hit at t = " + num(a.t) + ", expected t = " + num(want->t);
 }
 
@@ -130,7 +135,7 @@ std::string check_answer(const TestCase& test, const QueryItem& q, const QueryAn
       const std::vector<std::string> problems = bvh_problems(input, *yours.bvh);
       return problems.empty() ? "" : "the BVH is not valid: " + problems.front();
     }
-    case QueryKind::Ray: return check_ray(a, q);
+    case QueryKind::Ray: return check_ray(a, q, test.exact_edges);
     case QueryKind::Timing: return check_timing(a, test);
     case QueryKind::BadInput: break;
   }

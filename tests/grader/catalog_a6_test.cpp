@@ -160,6 +160,36 @@ TEST_CASE("A6 judge: one wrong answer is caught by each kind", "[grader][A6][jud
     a.result.answers[k].hit = false;
     CHECK(judged(a).reason == "wrong hit");
   }
+  SECTION("exact rays: a miss exactly on a side or at t = 0 is wrong there, not elsewhere") {
+    Answered a = answered("A6.ray.exact_edges");
+    REQUIRE(judged(a).passed);
+    const std::size_t k = first_item(a, QueryKind::Ray, [](const QueryAnswer& answer) {
+      return answer.hit && (answer.u == 0 || answer.v == 0 || answer.t == 0);
+    });
+    a.result.answers[k].hit = false;
+    const Verdict verdict = judged(a);
+    CHECK(verdict.reason == "wrong hit");
+    CHECK(verdict.details.find("edges and corners belong to the triangle") != std::string::npos);
+    a.test.exact_edges = false;  // the lenient rule of the random tests lets it pass
+    CHECK(judged(a).passed);
+  }
+  SECTION("exact rays: a NaN hit at a triangle whose first two corners coincide") {
+    Answered a = answered("A6.ray.exact_edges");
+    const std::size_t k = first_item(a, QueryKind::Ray, [&](const QueryAnswer& answer) {
+      return !answer.hit;
+    });
+    a.result.answers[k].hit = true;
+    a.result.answers[k].t = std::numeric_limits<double>::quiet_NaN();
+    CHECK(judged(a).reason == "wrong hit");
+  }
+  SECTION("ties: the nearest point of one face returned with the other face") {
+    Answered a = answered("A6.mesh.ties");
+    REQUIRE(judged(a).passed);
+    QueryAnswer& answer = a.result.answers[0];
+    const Index half = Index(a.input.n_faces() / 2);
+    answer.face = answer.face < half ? answer.face + half : answer.face - half;
+    CHECK(judged(a).reason == "wrong closest point");
+  }
   SECTION("bad input: returning instead of throwing InvalidInput") {
     Answered a = answered("A6.triangle.bad_input");
     REQUIRE(judged(a).passed);

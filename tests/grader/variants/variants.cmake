@@ -219,3 +219,30 @@ dgp_variant(collapse_face_keeps_merged_halfedge FILE collapse_face.cpp ONLY "A1x
 dgp_variant(collapse_face_needs_four_neighbours FILE collapse_face.cpp ONLY "A1x.collapse_face.*"
   FIND [[return distinct >= 3;]] REPLACE [[return distinct >= 4;]]
   WHAT "collapse_face that refuses a merged vertex with exactly 3 neighbours")
+
+# A6: the rules the catalog once missed (exact edges, t = 0, scale-invariant thresholds, ties).
+dgp_variant(ray_excludes_edges FILE queries.cpp ONLY "A6.*"
+  FIND [[if (u < 0 || v < 0 || u + v > 1) return std::nullopt;]]
+  REPLACE [[if (u <= 0 || v <= 0 || u + v >= 1) return std::nullopt;]]
+  WHAT "ray that misses exactly on an edge or a corner")
+
+dgp_variant(ray_excludes_t0 FILE queries.cpp ONLY "A6.*"
+  FIND [[if (t < 0) return std::nullopt;]]
+  REPLACE [[if (t <= 0) return std::nullopt;]]
+  WHAT "ray that misses the triangle it starts on (t = 0)")
+
+dgp_variant(ray_absolute_threshold FILE queries.cpp ONLY "A6.*"
+  FIND [[if (std::abs(det) <= 1e-12 * glm::length(direction) * glm::length(e1) * glm::length(e2))]]
+  REPLACE [[if (std::abs(det) <= 1e-12)]]
+  WHAT "ray with an absolute zero-area threshold (misses small triangles)")
+
+dgp_variant(triangle_absolute_threshold FILE queries.cpp ONLY "A6.*"
+  FIND [[if (glm::length(n) <= 1e-12 * longest2) return on_sides(p, a, b, c);]]
+  REPLACE [[if (glm::length(n) <= 1e-12 + 0 * longest2) return on_sides(p, a, b, c);]]
+  WHAT "closest point with an absolute zero-area threshold (small triangles become their sides)")
+
+dgp_variant(mesh_tie_mixes_faces FILE queries.cpp ONLY "A6.*"
+  FIND [[    if (q.distance < best.distance) best = {q.point, q.distance, f.index()};]]
+  REPLACE [[    if (q.distance <= best.distance) best.face = f.index();
+    if (q.distance < best.distance) best.point = q.point, best.distance = q.distance;]]
+  WHAT "naive mesh query that, on a tie, returns one face's point with the other face")
