@@ -173,6 +173,15 @@ void add_extra(std::vector<TestCase>& tests) {
                          "3 neighbours)",
                          O::CollapseFace, K::Boundary, 1, jittered_by_seed(octahedron, 0.1),
                          on_face(O::CollapseFace, any_halfedge)));
+  tests.push_back(single("A1x.collapse_face.shared_edges_refused", "A1x",
+                         "collapse_face refuses a face that shares two edges with one neighbour",
+                         O::CollapseFace, K::Refusal, 1,
+                         jittered_by_seed(quad_grid_with_degree2_vertex, 0.1),
+                         on_face(O::CollapseFace, [](Halfedge h) {
+                           for (Vertex v : h.face().vertices())
+                             if (v.is_boundary()) return false;
+                           return h.face().degree() == 5;
+                         })));
   tests.push_back(single("A1x.dissolve.interior", "A1x", "dissolve_edge: an interior edge",
                          O::Dissolve, K::Easy, 1, kIcosphere, on_edge(O::Dissolve, any_edge)));
   tests.push_back(single("A1x.dissolve.boundary_refused", "A1x",
@@ -192,7 +201,7 @@ void add_extra(std::vector<TestCase>& tests) {
                            return operation_between(O::Dissolve, mesh, 0, 1);
                          }));
   tests.push_back(sequence("A1x.dissolve.random_grid", "A1x",
-                           "dissolve_edge: 30 random dissolves on a jittered grid", O::Dissolve, 2,
+                           "dissolve_edge: 30 random dissolves on a jittered grid", O::Dissolve, 1,
                            jittered_by_seed([] { return grid(5, 5); }), {{O::Dissolve, 1}}, 30));
   tests.push_back(single("A1x.extrude.triangle", "A1x", "extrude_face: a triangle of an icosphere",
                          O::Extrude, K::Easy, 1, kIcosphere, on_face(O::Extrude, any_halfedge)));

@@ -109,7 +109,8 @@ dgp_variant(split_keeps_a_halfedge FILE split.cpp ONLY "A1.split.*"
 # Every refusal rule and every "fix the halfedge of" statement of each operation. Two
 # rules have no variant because the reference's other rules already refuse all they do:
 # flip rule 2 (c == d makes d a corner of h's face: rule 4) and collapse rule 6 (the one
-# face across both other edges holds a and b: rule 7).
+# face across both other edges holds a and b: rule 7). collapse_face's refusal rules have
+# none yet: they overlap so much that no catalog case is refused by one rule alone.
 dgp_variant(flip_no_rule3 FILE flip.cpp ONLY "A1.flip.*"
   FIND [[if (!detail::find_halfedge(c, d).is_null()) return true;]] REPLACE [[if (false && !detail::find_halfedge(c, d).is_null()) return true;]]
   WHAT "flip without rule 3 (c and d already joined)")
