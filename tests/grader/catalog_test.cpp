@@ -92,8 +92,18 @@ TEST_CASE("every test's input is a valid mesh and its fixed operation is address
     CHECK(validate(input).ok());
     if (test.make_queries)
       CHECK_FALSE(test.make_queries(input, test.seed).empty());
-    else if (test.random.count == 0)
-      CHECK(test.make_operations(input, test.seed).size() == components(input).size());
+    else if (test.random.count == 0) {
+      const std::vector<OperationSpec> ops = test.make_operations(input, test.seed);
+      CHECK(ops.size() == components(input).size());
+      Mesh addressed = input;  // every round's handles and element are found by position
+      for (const OperationSpec& op : ops) {
+        std::string why;
+        const bool found = address_operation(addressed, op, locate_tolerance(input), why).has_value();
+        INFO(why);
+        CHECK(found);
+      }
+      CHECK(validate(addressed).ok());
+    }
   }
 }
 
