@@ -189,3 +189,33 @@ TEST_CASE("the runner stops, naming the position, when an addressed edge is miss
 }
 
 }  // namespace dgp::grader
+
+namespace dgp::grader {
+
+TEST_CASE("handle-choice rounds: a difference in one copy fails, naming that round",
+          "[grader][judge][rounds]") {
+  Case c("A1.split.interior");
+  REQUIRE(c.yours.outcomes.size() >= 4);
+  REQUIRE(c.judge().passed);
+  // Move the vertex returned in round 3 a little: only that copy differs.
+  const Vertex m = c.your_mesh.vertex(c.yours.outcomes[2].element->index);
+  m.set_position(m.position() + glm::dvec3(0, 0, 1e-3));
+  const Verdict verdict = c.judge();
+  CHECK_FALSE(verdict.passed);
+  CHECK(verdict.reason == "mesh differs");
+  CHECK(contains(verdict.details, "operation #3 (split the edge between"));
+  CHECK(contains(verdict.details, "the halfedge of its origin"));
+}
+
+TEST_CASE("handle-choice rounds: a refusal that rewrote a handle is caught bit for bit",
+          "[grader][judge][rounds]") {
+  Case c("A1.flip.boundary_refused");
+  REQUIRE(c.judge().passed);
+  const Face f = *c.your_mesh.faces().begin();
+  f.set_halfedge(f.halfedge().next());
+  const Verdict verdict = c.judge();
+  CHECK_FALSE(verdict.passed);
+  CHECK(verdict.reason == "refused but changed the mesh");
+}
+
+}  // namespace dgp::grader
