@@ -61,6 +61,9 @@ struct TestCase {
   // A1 cost, when > 0: the operations' CPU time at most this many times the reference's,
   // both measured by the judge (timing.h). Needs the reference's runner.
   double cost_factor = 0;
+  // A6 rays with exactly representable inputs: a hit on an edge or a corner must be
+  // reported (edges are part of the triangle), without the usual near-edge leniency.
+  bool exact_edges = false;
 };
 
 // Every test of this build: A1's visible tests, the hidden ones when the build has them

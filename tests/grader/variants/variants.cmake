@@ -124,7 +124,8 @@ dgp_variant(split_keeps_a_halfedge FILE split.cpp ONLY "A1.split.*"
 # Every refusal rule and every "fix the halfedge of" statement of each operation. Two
 # rules have no variant because the reference's other rules already refuse all they do:
 # flip rule 2 (c == d makes d a corner of h's face: rule 4) and collapse rule 6 (the one
-# face across both other edges holds a and b: rule 7).
+# face across both other edges holds a and b: rule 7). collapse_face's refusal rules have
+# none yet: they overlap so much that no catalog case is refused by one rule alone.
 dgp_variant(flip_no_rule3 FILE flip.cpp ONLY "A1.flip.*"
   FIND [[if (!detail::find_halfedge(c, d).is_null()) return true;]] REPLACE [[if (false && !detail::find_halfedge(c, d).is_null()) return true;]]
   WHAT "flip without rule 3 (c and d already joined)")
@@ -234,3 +235,30 @@ dgp_variant(collapse_face_keeps_merged_halfedge FILE collapse_face.cpp ONLY "A1x
 dgp_variant(collapse_face_needs_four_neighbours FILE collapse_face.cpp ONLY "A1x.collapse_face.*"
   FIND [[return distinct >= 3;]] REPLACE [[return distinct >= 4;]]
   WHAT "collapse_face that refuses a merged vertex with exactly 3 neighbours")
+
+# A6: the rules the catalog once missed (exact edges, t = 0, scale-invariant thresholds, ties).
+dgp_variant(ray_excludes_edges FILE queries.cpp ONLY "A6.*"
+  FIND [[if (u < 0 || v < 0 || u + v > 1) return std::nullopt;]]
+  REPLACE [[if (u <= 0 || v <= 0 || u + v >= 1) return std::nullopt;]]
+  WHAT "ray that misses exactly on an edge or a corner")
+
+dgp_variant(ray_excludes_t0 FILE queries.cpp ONLY "A6.*"
+  FIND [[if (t < 0) return std::nullopt;]]
+  REPLACE [[if (t <= 0) return std::nullopt;]]
+  WHAT "ray that misses the triangle it starts on (t = 0)")
+
+dgp_variant(ray_absolute_threshold FILE queries.cpp ONLY "A6.*"
+  FIND [[if (std::abs(det) <= 1e-12 * glm::length(direction) * glm::length(e1) * glm::length(e2))]]
+  REPLACE [[if (std::abs(det) <= 1e-12)]]
+  WHAT "ray with an absolute zero-area threshold (misses small triangles)")
+
+dgp_variant(triangle_absolute_threshold FILE queries.cpp ONLY "A6.*"
+  FIND [[if (glm::length(n) <= 1e-12 * longest2) return on_sides(p, a, b, c);]]
+  REPLACE [[if (glm::length(n) <= 1e-12 + 0 * longest2) return on_sides(p, a, b, c);]]
+  WHAT "closest point with an absolute zero-area threshold (small triangles become their sides)")
+
+dgp_variant(mesh_tie_mixes_faces FILE queries.cpp ONLY "A6.*"
+  FIND [[    if (q.distance < best.distance) best = {q.point, q.distance, f.index()};]]
+  REPLACE [[    if (q.distance <= best.distance) best.face = f.index();
+    if (q.distance < best.distance) best.point = q.point, best.distance = q.distance;]]
+  WHAT "naive mesh query that, on a tie, returns one face's point with the other face")
