@@ -54,13 +54,28 @@ bool link_fails(Vertex a, Vertex b, Vertex vl, Vertex vr) {
   return false;
 }
 
+// Rule 5: the closed part of the mesh around e has at most 2 + (triangles next to e)
+// faces, so that after each vanishing triangle takes a face with it two faces are left.
 bool leaves_pillow(Halfedge h) {
   const Halfedge t = h.twin();
-  const Vertex a = h.vertex(), b = h.tip();
-  if (!is_triangle_side(h) || !is_triangle_side(t) || a.is_boundary() || b.is_boundary())
-    return false;
-  if (a.degree() != 3 || b.degree() != 3) return false;
-  return is_triangle_side(h.prev().twin()) && is_triangle_side(h.next().twin());
+  if (h.is_boundary() || t.is_boundary()) return false;
+  const std::size_t most = 2 + std::size_t(is_triangle_side(h)) + std::size_t(is_triangle_side(t));
+  std::vector<Face> seen = {h.face()};
+  for (std::size_t k = 0; k < seen.size(); ++k) {
+    Halfedge g = seen[k].halfedge();
+    do {
+      if (g.twin().is_boundary()) return false;  // not closed
+      const Face next = g.twin().face();
+      bool known = false;
+      for (Face f : seen) known = known || f == next;
+      if (!known) {
+        if (seen.size() == most) return false;  // too many faces to end as a pillow
+        seen.push_back(next);
+      }
+      g = g.next();
+    } while (g != seen[k].halfedge());
+  }
+  return true;
 }
 
 bool face_holds_both(Halfedge h) {
@@ -86,6 +101,12 @@ int collapse_rule(Halfedge h) {
   if (glues_face_to_itself(h) || glues_face_to_itself(t)) return 6;
   if (face_holds_both(h)) return 7;
   return 0;
+}
+
+int split_rule(Halfedge h) {
+  const Halfedge t = h.twin();
+  if (!is_triangle_side(h) || !is_triangle_side(t)) return 0;
+  return h.next().tip() == t.next().tip() ? 1 : 0;
 }
 
 int triangulate_rule(Halfedge h0) {
@@ -116,10 +137,11 @@ int refusal_rule(const Mesh& mesh, OpKind op, Index h) {
   const Halfedge halfedge = mesh.halfedge(h);
   switch (op) {
     case OpKind::Flip: return flip_rule(halfedge);
+    case OpKind::Split: return split_rule(halfedge);
     case OpKind::Collapse: return collapse_rule(halfedge);
     case OpKind::Triangulate: return triangulate_rule(halfedge);
     case OpKind::Dissolve: return dissolve_rule(halfedge);
-    default: return 0;  // split and extrude refuse nothing; collapse_face's rules are unnumbered
+    default: return 0;  // extrude refuses nothing; collapse_face's rules are unnumbered
   }
 }
 

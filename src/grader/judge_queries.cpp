@@ -145,7 +145,7 @@ const char* reason_for(QueryKind kind) {
 
 }  // namespace
 
-Verdict judge_queries(const TestCase&, const Mesh& input, const std::vector<QueryItem>& items,
+Verdict judge_queries(const TestCase& test, const Mesh& input, const std::vector<QueryItem>& items,
                       const RunResult& yours) {
   const double mesh_tol = 1e-9 * std::max(bounding_box(input).diagonal(), 1e-300);
   std::optional<query::TriangleBvh> oracle;

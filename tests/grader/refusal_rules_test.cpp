@@ -12,6 +12,7 @@
 #include "assignment/track.h"
 #include "grader/judge.h"
 #include "grader/runner.h"
+#include "grader/generators.h"
 #include "mesh/primitives.h"
 
 namespace dgp::grader {
@@ -29,6 +30,7 @@ bool reference_refuses(const Mesh& mesh, OpKind op, Index h) {
   const Track& reference = reference_track();
   switch (op) {
     case OpKind::Flip: return !reference.flip_edge(copy, x.edge());
+    case OpKind::Split: return !reference.split_edge(copy, x.edge());
     case OpKind::Collapse: return !reference.collapse_edge(copy, x.edge());
     case OpKind::Dissolve: return !reference.dissolve_edge(copy, x.edge());
     default: x.face().set_halfedge(x); return !reference.triangulate_face(copy, x.face());
@@ -47,7 +49,8 @@ TEST_CASE("refusal rules: one table, numbered from 1 per operation", "[grader][r
   CHECK(last[OpKind::Collapse] == 7);
   CHECK(rule_text(OpKind::Collapse, 3) == "rule 3: the link condition");
   CHECK(rule_text(OpKind::Collapse, 8).empty());
-  CHECK(rule_text(OpKind::Split, 1).empty());
+  CHECK(rule_text(OpKind::Split, 2).empty());
+  CHECK(!rule_text(OpKind::Split, 1).empty());
 }
 
 TEST_CASE("refusal rules: the classifier names a rule exactly when the reference refuses",
@@ -56,7 +59,9 @@ TEST_CASE("refusal rules: the classifier names a rule exactly when the reference
   const std::vector<std::pair<const char*, Mesh>> meshes = {
       {"tetrahedron", tetrahedron()}, {"cube", cube()},         {"icosphere", icosphere(1)},
       {"grid", grid(4, 4)},           {"quad grid", grid(3, 3, false)}, {"disk", disk(2, 6)},
-      {"torus", torus(6, 4)},         {"uv sphere", uv_sphere(6, 4)},  {"cylinder", cylinder(6, 2)}};
+      {"torus", torus(6, 4)},         {"uv sphere", uv_sphere(6, 4)},  {"cylinder", cylinder(6, 2)},
+      {"pillow", pillow()}, {"cut quad pillow", cut_quad_pillow()},
+      {"partly triangulated grid", partly_triangulated_grid()}, {"octahedron", octahedron()}};
   std::mt19937_64 rng(7);
   std::map<std::pair<OpKind, int>, int> seen;
   for (const auto& [name, start] : meshes) {
@@ -64,7 +69,7 @@ TEST_CASE("refusal rules: the classifier names a rule exactly when the reference
     for (int step = 0; step < 300; ++step) {
       const Index h = Index(std::uniform_int_distribution<std::size_t>(0, mesh.n_halfedges() - 1)(rng));
       const OpKind op = std::array{OpKind::Flip, OpKind::Collapse, OpKind::Dissolve,
-                                   OpKind::Triangulate}[step % 4];
+                                   OpKind::Triangulate, OpKind::Split}[step % 5];
       if (op == OpKind::Triangulate && mesh.halfedge(h).is_boundary()) continue;
       if (op == OpKind::Dissolve && mesh.halfedge(h).is_boundary()) continue;  // its twin's face
       const int rule = refusal_rule(mesh, op, h);
@@ -81,6 +86,8 @@ TEST_CASE("refusal rules: the classifier names a rule exactly when the reference
   CHECK(seen[{OpKind::Flip, 3}] > 0);
   CHECK(seen[{OpKind::Collapse, 3}] + seen[{OpKind::Collapse, 2}] > 0);
   CHECK(seen[{OpKind::Collapse, 0}] > 0);
+  CHECK(seen[{OpKind::Collapse, 5}] > 0);
+  CHECK(seen[{OpKind::Split, 1}] > 0);
 }
 
 TEST_CASE("refusal rules: a missed refusal names its rule in the feedback", "[grader][refusal]") {
