@@ -53,7 +53,7 @@ Verdict failed_outcome(const Outcome& yours, std::size_t k, const OperationSpec&
   const std::string where =
       single ? "" : "operation #" + std::to_string(k + 1) + " (" + describe(op) + "): ";
   switch (yours.status) {
-    case OutcomeStatus::NotImplemented: return fail("not implemented", where + yours.message);
+    case OutcomeStatus::NotImplemented: return fail("not implemented", yours.message);  // any op
     case OutcomeStatus::Threw: return fail("threw an exception", where + yours.message);
     default: {
       const bool broke = yours.message.find(" broke ") != std::string::npos ||
