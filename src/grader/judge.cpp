@@ -54,8 +54,8 @@ Verdict failed_outcome(const Outcome& yours, std::size_t k, const OperationSpec&
   const std::string where =
       single ? "" : "operation #" + std::to_string(k + 1) + " (" + describe(op) + "): ";
   switch (yours.status) {
-    case OutcomeStatus::NotImplemented:
-      return fail("not implemented", where + student_message(yours.message));
+    case OutcomeStatus::NotImplemented:  // any operation: the same message for every round
+      return fail("not implemented", student_message(yours.message));
     case OutcomeStatus::Threw:
       return fail("threw an exception", where + student_message(yours.message));
     default: {
