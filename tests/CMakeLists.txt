@@ -6,8 +6,18 @@ include(Catch)
 add_library(dgp_catch_main OBJECT test_main.cpp)
 target_link_libraries(dgp_catch_main PUBLIC Catch2::Catch2 dgp_options)
 
+# Catch2's header, precompiled once per build for every test file (dgp_use_catch_pch).
+# test_main.cpp cannot use it: it defines CATCH_CONFIG_MAIN before the header.
+add_library(dgp_catch_pch OBJECT catch_pch.cpp)
+target_link_libraries(dgp_catch_pch PRIVATE Catch2::Catch2 dgp_options)
+target_precompile_headers(dgp_catch_pch PRIVATE <catch2/catch.hpp>)
+function(dgp_use_catch_pch target)
+  target_precompile_headers(${target} REUSE_FROM dgp_catch_pch)
+endfunction()
+
 function(dgp_add_test name)
   add_executable(${name} $<TARGET_OBJECTS:dgp_catch_main> ${ARGN})
+  dgp_use_catch_pch(${name})
   target_link_libraries(${name} PRIVATE dgp_mesh Catch2::Catch2)
   target_compile_definitions(${name} PRIVATE DGP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   catch_discover_tests(${name} TEST_PREFIX "${name}: ")
@@ -36,6 +46,7 @@ endfunction()
 
 function(dgp_add_stub_check name)
   add_executable(${name}_on_stubs $<TARGET_OBJECTS:dgp_catch_main> ${ARGN})
+  dgp_use_catch_pch(${name}_on_stubs)
   target_link_libraries(${name}_on_stubs PRIVATE dgp_mesh Catch2::Catch2 dgp_student)
   target_compile_definitions(${name}_on_stubs PRIVATE DGP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              DGP_TEST_TRACK="student")
@@ -62,7 +73,8 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/query/tests.cmake OPTIONAL)
 
 # The reference-vs-OpenMesh cross-check (label "crosscheck": ctest -L crosscheck).
 if(TARGET dgp_crosscheck)
-  add_executable(crosscheck_test test_main.cpp crosscheck_test.cpp)
+  add_executable(crosscheck_test $<TARGET_OBJECTS:dgp_catch_main> crosscheck_test.cpp)
+  dgp_use_catch_pch(crosscheck_test)
   target_link_libraries(crosscheck_test PRIVATE dgp_crosscheck dgp_reference Catch2::Catch2)
   target_compile_definitions(crosscheck_test PRIVATE DGP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   catch_discover_tests(crosscheck_test TEST_PREFIX "crosscheck_test: " PROPERTIES LABELS crosscheck)

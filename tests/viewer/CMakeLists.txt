@@ -2,6 +2,7 @@
 # scripts under a real GL context.
 add_executable(viewer_core_test $<TARGET_OBJECTS:dgp_catch_main>
   viewer_core_test.cpp viewer_session_test.cpp viewer_geometry_test.cpp viewer_script_test.cpp)
+dgp_use_catch_pch(viewer_core_test)
 target_link_libraries(viewer_core_test PRIVATE dgp_viewer_core Catch2::Catch2 ${DGP_VIEWER_TRACKS})
 target_compile_definitions(viewer_core_test PRIVATE DGP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(viewer_core_test TEST_PREFIX "viewer_core_test: " PROPERTIES LABELS viewer)
@@ -22,6 +23,7 @@ set_tests_properties("viewer_pixels_test: stop Xvfb" PROPERTIES
                      FIXTURES_CLEANUP viewer_display LABELS viewer)
 
 add_executable(viewer_pixels_test $<TARGET_OBJECTS:dgp_catch_main> viewer_pixels_test.cpp)
+dgp_use_catch_pch(viewer_pixels_test)
 target_link_libraries(viewer_pixels_test PRIVATE dgp_mesh Catch2::Catch2 PkgConfig::STB)
 target_compile_definitions(viewer_pixels_test PRIVATE DGP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            DGP_VIEW="$<TARGET_FILE:dgp-view>")
