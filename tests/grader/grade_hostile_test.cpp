@@ -131,7 +131,7 @@ TEST_CASE("grade-all: a student cannot take a classmate's result", "[grader][hos
     const bool alice = given.submission->filename() == "alice";
     options.submission.reset();
     options.track = "reference";
-    options.runner = alice ? fs::path(DGP_RUNNER_PATH) : attack("symlink");
+    if (!alice) options.runner = attack("symlink");  // alice: the reference's own runner
     return grade(options);
   };
   const auto rows = grade_all(batch);

@@ -127,7 +127,7 @@ TEST_CASE("refusal rules: a refusal broken by an invariant says what was expecte
   const Verdict verdict = judge_local_ops(test, input, expected, yours, input);
   CHECK(verdict.reason == "did not refuse");
   CHECK(verdict.details ==
-        "(" + describe(expected.operations[0]) +
+        "operation #1 (" + describe(expected.operations[0]) +
             "): expected a refusal (rule 3: the link condition), yours did not: op #1 "
             "collapse_edge broke duplicate-edge at e11: e3 joins the same vertices");
 }

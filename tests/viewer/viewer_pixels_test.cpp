@@ -248,8 +248,8 @@ TEST_CASE("pixels: side by side, student and reference, divergence marked", "[vi
 // opens the scene it writes, which replays the test's operations and stops before the
 // failing one (on the stubs, the first), its edge selected.
 TEST_CASE("pixels: a failed graded test opens at its failing operation", "[viewer]") {
-  const fs::path out = fs::temp_directory_path() / "dgp_viewer_pixels_replay_out";
-  fs::remove_all(out);
+  const ScratchDir dir;
+  const fs::path out = dir / "replay";
   const std::string replay = std::string("'") + DGP + "' replay A1.mixed.random_grid -o '" +
                              out.string() + "' > /dev/null 2>&1";
   const int status = std::system(replay.c_str());
@@ -258,17 +258,13 @@ TEST_CASE("pixels: a failed graded test opens at its failing operation", "[viewe
   const fs::path scene = out / "A1.mixed.random_grid.view.json";
   REQUIRE(fs::exists(scene));
   REQUIRE(fs::exists(out / "A1.mixed.random_grid.before.obj"));
-  fs::path dir;
-  REQUIRE(run_view("replay",
-                   "size 640 480\nscene " + scene.string() +
-                       "\nexpect_message stopped before operation\n"  // '#' starts a comment
-                       "expect_message 1 (flip the edge between\n"
-                       "expect_message the run ended: flip_edge is not implemented yet\n"
-                       "expect_label iteration 1\n"
-                       "camera 0 0\nscreenshot replay.png\n",
-                   dir) == 0);
+  REQUIRE(run_view(dir, "size 640 480\nscene " + scene.string() +
+                            "\nexpect_message stopped before operation\n"  // '#' starts a comment
+                            "expect_message 1 (flip the edge between\n"
+                            "expect_message the run ended: flip_edge is not implemented yet\n"
+                            "expect_label iteration 1\n"
+                            "camera 0 0\nscreenshot replay.png\n") == 0);
   const Image image = load(dir / "replay.png");
   CHECK(image.count(kOrange[0], kOrange[1], kOrange[2]) > 20);  // the selected edge
-  fs::remove_all(out);
 }
 #endif

@@ -16,7 +16,7 @@ namespace {
 
 grader::OperationSpec edge_op(const Mesh& mesh, grader::OpKind kind, Index e) {
   const Halfedge h = mesh.edge(e).halfedge();
-  return {kind, h.vertex().position(), h.tip().position(), glm::dvec3(0.0)};
+  return {kind, h.vertex().position(), h.tip().position(), glm::dvec3(0.0), {}};
 }
 
 // Flip e0, split e5, flip e9 of an icosphere: three operations, none refused.
