@@ -6,6 +6,8 @@
 // --view opens it (the input, when the test passed). Exit 0 the test
 // passes, 1 it fails, 2 bad input (unknown test id, ...).
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -53,7 +55,8 @@ constexpr const char* kViewer = nullptr;
   if (kViewer == nullptr) throw Error("--view: this build has no viewer (dgp-view)");
   std::cout.flush();
   execl(kViewer, "dgp-view", path.c_str(), static_cast<char*>(nullptr));
-  throw Error(std::string("--view: cannot start ") + kViewer);
+  throw Error(std::string("--view: cannot start ") + kViewer + " (" + std::strerror(errno) +
+              "); build the viewer first: ./lab replay ID --view does, or the target dgp-view");
 }
 
 // DIR/ID.before.obj: the input after your operations before the failing one; and

@@ -364,7 +364,12 @@ TEST_CASE("The symbol check reads a real object and refuses a garbled one", "[in
   const std::string stub = read_text(*stub_object);
   CHECK_THROWS_AS(detail::read_object(stub.substr(0, stub.size() / 2)), InvalidInput);
   const auto object = detail::read_object(stub);
-  CHECK(detail::check_object_symbols(object, kFile, false).empty());
+#ifdef __SANITIZE_ADDRESS__
+  constexpr bool sanitized = true;  // the stub was compiled with this build's ASan flags
+#else
+  constexpr bool sanitized = false;
+#endif
+  CHECK(detail::check_object_symbols(object, kFile, sanitized).empty());
   CHECK(std::any_of(object.symbols.begin(), object.symbols.end(), [](const auto& s) {
     return s.defined && !s.local && s.name == "dgp::student::flip_edge(dgp::Mesh&, dgp::Edge)";
   }));
