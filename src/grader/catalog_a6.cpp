@@ -270,7 +270,7 @@ void add_mesh_and_bvh(std::vector<TestCase>& tests) {
       query_test("A6.bvh.timing_ratio",
                  "closest_point_bvh is 10 times as fast as the naive query (icosphere 5)", K::Easy,
                  4, fixed([] { return icosphere(5); }), [](const Mesh& mesh, std::uint64_t seed) {
-                   return mesh_point_queries(QueryKind::Mesh, mesh, seed, 40);
+                   return mesh_point_queries(QueryKind::Mesh, mesh, seed, 100);
                  });
   tests.push_back(query_test("A6.mesh.ties",
                              "closest_point_on_mesh and _bvh: points as far from two faces that "

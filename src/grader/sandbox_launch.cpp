@@ -221,8 +221,12 @@ std::vector<std::string> unshare_private_folder(const SandboxSpec& spec, int uid
     script += "chown -R " + id + ":" + id + " " + folder + " || fail owner\n";
   }
   script += "exec";
-  for (int fd = kProgramFd; fd < kFirstInputFd + kMaxInputs; ++fd)
-    script += " " + std::to_string(fd) + "<&-";
+  for (int fd = kProgramFd; fd < kFirstInputFd + kMaxInputs; ++fd) {
+    // Appended piece by piece: GCC 12 -O3 warns falsely (-Wrestrict) on " " + std::string.
+    script += ' ';
+    script += std::to_string(fd);
+    script += "<&-";
+  }
   script += "\ncd " + folder + " || fail cd\n\"$@\"; exit $?";
   return {"/bin/sh", "-c", script, "sh"};
 }

@@ -223,7 +223,7 @@ TEST_CASE("A6 timing: the judge times naive and BVH runs itself", "[grader][A6][
   CHECK(test.reason == "too slow");
   CHECK(test.output.find("times as fast as closest_point_on_mesh per query, expected at least") !=
         std::string::npos);
-  CHECK(test.output.find("(CPU time measured by the judge: 40 naive queries") != std::string::npos);
+  CHECK(test.output.find("(CPU time measured by the judge: 100 naive queries") != std::string::npos);
 }
 
 }  // namespace dgp::grader
