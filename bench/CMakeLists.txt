@@ -37,3 +37,14 @@ if(CGAL_FOUND)
 else()
   message(STATUS "CGAL not found (Debian: libcgal-dev): dgp_bench_query is not built")
 endif()
+
+# Mesh I/O as whole processes, `dgp validate` / `dgp convert` beside OpenMesh's read_mesh /
+# write_mesh (bench/io_run.sh): the mesh writer, read + build alone, and OpenMesh's program.
+add_executable(dgp_bench_io_make io_make_meshes.cpp datasets.cpp)
+target_link_libraries(dgp_bench_io_make PRIVATE dgp_mesh)
+add_executable(dgp_bench_io_ours io_ours.cpp)
+target_link_libraries(dgp_bench_io_ours PRIVATE dgp_mesh)
+add_executable(dgp_bench_io_openmesh io_openmesh.cpp)
+target_link_libraries(dgp_bench_io_openmesh PRIVATE OpenMeshCore)
+target_compile_options(dgp_bench_io_openmesh PRIVATE
+                       $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)

@@ -11,6 +11,7 @@ add_library(dgp_mesh
   mesh/validate_fast.cpp
   mesh/describe.cpp
   mesh/io.cpp
+  mesh/io_fast.cpp
   mesh/obj.cpp
   mesh/off.cpp
   mesh/ply.cpp

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <new>
 #include <system_error>
+#include <utility>
 #include <unistd.h>
 
 #include "mesh/io.h"
@@ -53,13 +54,13 @@ std::string format_problem(const std::string& file, const BuildProblem& problem)
 }
 
 LoadResult read_and_build(const std::string& path, std::size_t max_problems) {
-  const PolygonSoup soup = read_soup(path);
+  PolygonSoup soup = read_soup(path);
   BuildOptions options;
   options.isolated = IsolatedVertices::Keep;
   options.max_problems = max_problems;
   LoadResult result;
   try {
-    result.built = build_mesh(soup, options);
+    result.built = build_mesh(std::move(soup), options);  // the positions move into the mesh
     return result;
   } catch (const BuildError& error) {
     result.problems = error.problems();

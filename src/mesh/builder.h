@@ -65,6 +65,9 @@ std::vector<BuildProblem> check_soup(const PolygonSoup& soup, const BuildOptions
 // \throw BuildError listing every problem (up to options.max_problems); InvalidInput as
 // check_soup.
 BuildResult build_mesh(const PolygonSoup& soup, const BuildOptions& options = {});
+// The same, taking the soup's positions into the mesh instead of copying them (the soup is
+// left valid but unspecified, whether it builds or throws).
+BuildResult build_mesh(PolygonSoup&& soup, const BuildOptions& options = {});
 
 // Shorthand for build_mesh(soup).mesh.
 Mesh mesh_from_soup(const PolygonSoup& soup, const BuildOptions& options = {});

@@ -13,6 +13,7 @@
 #include <cstring>
 #include <filesystem>
 #include <memory>
+#include <utility>
 
 #include "mesh/io_detail.h"
 
@@ -42,14 +43,22 @@ void check_readable_path(const std::string& path) {
   if (!fs::is_regular_file(st)) throw IOError(path, "", "not a regular file");
 }
 
-// Reads in chunks until end of file, so memory follows the bytes actually there.
+// One read into a buffer of the file's size (no growing, no second copy), then more reads
+// only if the file grew meanwhile, so memory still follows the bytes actually there.
 std::string load_file(const std::string& path) {
   FilePtr file(std::fopen(path.c_str(), "rb"));
   if (!file) throw IOError(path, "", "cannot open file (" + errno_text(errno) + ")");
+  std::error_code ec;
+  const std::uintmax_t expected = fs::file_size(path, ec);
   std::string bytes;
+  if (!ec && expected > 0 && expected < bytes.max_size()) {
+    bytes.resize(static_cast<std::size_t>(expected));
+    bytes.resize(std::fread(bytes.data(), 1, bytes.size(), file.get()));
+  }
   char chunk[1 << 16];
   std::size_t got = 0;
-  while ((got = std::fread(chunk, 1, sizeof chunk, file.get())) > 0) bytes.append(chunk, got);
+  while (!std::ferror(file.get()) && (got = std::fread(chunk, 1, sizeof chunk, file.get())) > 0)
+    bytes.append(chunk, got);
   if (std::ferror(file.get())) {
     throw IOError(path, "", "read error (" + errno_text(errno) + ")");
   }
@@ -98,15 +107,16 @@ void check_writable_soup(const PolygonSoup& soup) {
 }
 
 // The path is checked, then the extension, and only then is the file read.
-detail::SoupRead read_any(const std::string& path) {
+// `is_exact` skips the fast paths, for the line of each face.
+detail::SoupRead read_any(const std::string& path, bool is_exact = false) {
   check_readable_path(path);
   const MeshFormat format = format_from_path(path);
   const std::string bytes = load_file(path);
   switch (format) {
-    case MeshFormat::Obj: return detail::read_obj(bytes, path);
-    case MeshFormat::Off: return detail::read_off(bytes, path);
+    case MeshFormat::Obj: return detail::read_obj(bytes, path, is_exact);
+    case MeshFormat::Off: return detail::read_off(bytes, path, is_exact);
     case MeshFormat::PlyAscii:
-    case MeshFormat::PlyBinary: return detail::read_ply(bytes, path);
+    case MeshFormat::PlyBinary: return detail::read_ply(bytes, path, is_exact);
   }
   throw IOError(path, "", "unknown mesh format");
 }
@@ -165,11 +175,12 @@ void write_soup(const PolygonSoup& soup, const std::string& path, std::optional<
 }
 
 BuildResult read_mesh(const std::string& path, const BuildOptions& options) {
-  const detail::SoupRead read = read_any(path);
+  detail::SoupRead read = read_any(path);
   try {
-    return build_mesh(read.soup, options);
+    return build_mesh(std::move(read.soup), options);
   } catch (const BuildError& error) {
-    throw to_io_error(path, error, read.face_lines);
+    // The fast paths keep no lines: read again, exactly, to point at the face's line.
+    throw to_io_error(path, error, read_any(path, true).face_lines);
   }
 }
 

@@ -23,10 +23,22 @@ struct SoupRead {
 };
 
 // Each reader parses a whole file already in memory; `file` is only used in messages.
+// It tries its fast path first (no face lines) unless `is_exact`, then the exact reader.
 // \throw IOError(file, where, what) on the first problem [O(size)].
-SoupRead read_obj(std::string_view text, const std::string& file);
-SoupRead read_off(std::string_view text, const std::string& file);
-SoupRead read_ply(std::string_view data, const std::string& file);
+SoupRead read_obj(std::string_view text, const std::string& file, bool is_exact = false);
+SoupRead read_off(std::string_view text, const std::string& file, bool is_exact = false);
+SoupRead read_ply(std::string_view data, const std::string& file, bool is_exact = false);
+
+// ---- fast paths (io_fast.cpp) ----
+// Each fills `soup` from a well-formed file and returns true, or leaves it empty and
+// returns false at the first thing it does not expect (the exact reader then reads the
+// file and names the problem). They allocate only what the counts bound by the size allow.
+
+// The OFF body after the counts line, which announced n_vertices and n_faces.
+bool fast_read_off_body(std::string_view body, std::uint64_t n_vertices, std::uint64_t n_faces,
+                        PolygonSoup& soup);
+// OBJ with "v", plain-index "f", "vt", "vn", comments and group/material names only.
+bool fast_read_obj(std::string_view text, PolygonSoup& soup);
 
 // Each writer returns the file's bytes; the soup has been checked by write_soup [O(size)].
 std::string write_obj(const PolygonSoup& soup);
@@ -68,6 +80,9 @@ struct PlyHeader {
 // Parses and checks the header: known types, x/y/z and an index list present, and counts
 // the remaining bytes can hold. \throw IOError(file, "header", "line N: ...") [O(header)].
 PlyHeader parse_ply_header(std::string_view data, const std::string& file);
+
+// Binary little-endian PLY whose only list is the face element's index list.
+bool fast_read_ply_binary(const PlyHeader& header, std::string_view data, PolygonSoup& soup);
 
 std::size_t scalar_size(PlyScalar type);        // bytes in binary encoding
 const char* scalar_name(PlyScalar type);        // "uchar", "float", ...

@@ -1,7 +1,9 @@
 #include "mesh/mesh.h"
 
 #include <algorithm>
+#include <iterator>
 #include <string>
+#include <utility>
 
 namespace dgp {
 
@@ -187,6 +189,16 @@ void Mesh::reserve(std::size_t vertices, std::size_t edges, std::size_t faces) {
   positions_.reserve(vertices);
   halfedges_.reserve(2 * edges);
   face_halfedge_.reserve(faces);
+}
+
+void Mesh::adopt_storage(std::vector<HalfedgeRecord> halfedges, std::vector<Index> vertex_halfedge,
+                         std::vector<glm::dvec3> positions, std::vector<Index> face_halfedge) {
+  halfedges_ = std::move(halfedges);
+  vertex_halfedge_ = std::move(vertex_halfedge);
+  positions_ = std::move(positions);
+  face_halfedge_ = std::move(face_halfedge);
+  std::fill(std::begin(erased_), std::end(erased_), 0);
+  for (int k = 0; k < 4; ++k) registries_[k].resize_all(slots(ElementKind(k)));
 }
 
 // --- erasure ---

@@ -113,6 +113,10 @@ class Mesh {
   Halfedge new_edge(Vertex from, Vertex to);  // returns from->to; its twin is to->from
   Face new_face();
   void reserve(std::size_t vertices, std::size_t edges, std::size_t faces);
+  // For the builder: takes over arrays it filled at their final size, replacing the whole
+  // storage. The caller guarantees a valid mesh (the builder checked the soup) [O(1)].
+  void adopt_storage(std::vector<HalfedgeRecord> halfedges, std::vector<Index> vertex_halfedge,
+                     std::vector<glm::dvec3> positions, std::vector<Index> face_halfedge);
 
   // Deferred erasure: marks the element; its slot stays until garbage_collection().
   void erase(Vertex v);

@@ -217,8 +217,9 @@ void check_agreement(const ObjScan& scan, const ObjCorners& parsed, const std::s
 
 }  // namespace
 
-SoupRead read_obj(std::string_view text, const std::string& file) {
+SoupRead read_obj(std::string_view text, const std::string& file, bool is_exact) {
   text = skip_bom(text);
+  if (SoupRead fast; !is_exact && fast_read_obj(text, fast.soup)) return fast;
   ObjScan scan = ObjScanner(text, file).run();
   const ObjCorners parsed = parse_faces(text, file);
   check_agreement(scan, parsed, file);

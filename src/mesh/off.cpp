@@ -30,10 +30,13 @@ bool is_off_keyword(std::string_view k, bool& is_higher_dim) {
 
 class OffReader {
  public:
-  OffReader(std::string_view text, const std::string& file) : cursor_(text), file_(file) {}
+  OffReader(std::string_view text, const std::string& file)
+      : text_(text), cursor_(text), file_(file) {}
 
-  SoupRead run() {
+  SoupRead run(bool is_exact) {
     read_header();
+    const std::string_view body = text_.substr(text_.size() - cursor_.remaining());
+    if (!is_exact && fast_read_off_body(body, n_vertices_, n_faces_, out_.soup)) return std::move(out_);
     for (std::uint64_t v = 0; v < n_vertices_; ++v) read_vertex(v);
     for (std::uint64_t f = 0; f < n_faces_; ++f) read_face(f);
     if (next_content()) fail("unexpected content after the last face");
@@ -141,6 +144,7 @@ class OffReader {
     out_.face_lines.push_back(cursor_.line_number());
   }
 
+  std::string_view text_;
   LineCursor cursor_;
   const std::string& file_;
   std::vector<std::string_view> tokens_;
@@ -152,8 +156,8 @@ class OffReader {
 
 }  // namespace
 
-SoupRead read_off(std::string_view text, const std::string& file) {
-  return OffReader(skip_bom(text), file).run();
+SoupRead read_off(std::string_view text, const std::string& file, bool is_exact) {
+  return OffReader(skip_bom(text), file).run(is_exact);
 }
 
 std::string write_off(const PolygonSoup& soup) {

@@ -248,8 +248,9 @@ std::string ply_header(const PolygonSoup& soup, bool is_binary, bool is_wide_cou
 
 }  // namespace
 
-SoupRead read_ply(std::string_view data, const std::string& file) {
+SoupRead read_ply(std::string_view data, const std::string& file, bool is_exact) {
   const PlyHeader header = parse_ply_header(data, file);
+  if (SoupRead fast; !is_exact && fast_read_ply_binary(header, data, fast.soup)) return fast;
   const std::string_view body = data.substr(header.body_begin);
   if (header.encoding == PlyEncoding::Ascii) {
     AsciiSource source(body, header.body_line);
