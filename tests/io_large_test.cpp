@@ -45,32 +45,37 @@ void check_same(const PolygonSoup& back, const PolygonSoup& soup) {
   CHECK(same_bits(back.positions, soup.positions));
 }
 
-}  // namespace
-
-TEST_CASE("a million-face mesh round-trips exactly through every format", "[io][roundtrip][large]") {
+// Write, read back, build, write the mesh, read back: every step exact. One test case per
+// format, so each runs in its own process.
+void check_round_trip(const char* name, MeshFormat format) {
   const std::uint64_t seed = 20261222;
   INFO("seed " << seed);
   TempDir dir;
   const PolygonSoup soup = random_grid(708, seed);
   REQUIRE(soup.n_faces() == 1002528);
-  const std::pair<const char*, MeshFormat> cases[] = {{"grid.obj", MeshFormat::Obj},
-                                                      {"grid.off", MeshFormat::Off},
-                                                      {"ascii.ply", MeshFormat::PlyAscii},
-                                                      {"binary.ply", MeshFormat::PlyBinary}};
-  for (const auto& [name, format] : cases) {
-    SECTION(name) {
-      const std::string path = dir.file(name);
-      write_soup(soup, path, format);
-      check_same(read_soup(path), soup);
-      SECTION("through the mesh") {
-        const BuildResult built = read_mesh(path);
-        CHECK(built.mesh.n_faces() == soup.n_faces());
-        check_same(to_soup(built.mesh), soup);
-        write_mesh(built.mesh, path, format);
-        check_same(read_soup(path), soup);
-      }
-    }
-  }
+  const std::string path = dir.file(name);
+  write_soup(soup, path, format);
+  check_same(read_soup(path), soup);
+  const BuildResult built = read_mesh(path);
+  CHECK(built.mesh.n_faces() == soup.n_faces());
+  check_same(to_soup(built.mesh), soup);
+  write_mesh(built.mesh, path, format);
+  check_same(read_soup(path), soup);
+}
+
+}  // namespace
+
+TEST_CASE("a million-face mesh round-trips exactly: OBJ", "[io][roundtrip][large]") {
+  check_round_trip("grid.obj", MeshFormat::Obj);
+}
+TEST_CASE("a million-face mesh round-trips exactly: OFF", "[io][roundtrip][large]") {
+  check_round_trip("grid.off", MeshFormat::Off);
+}
+TEST_CASE("a million-face mesh round-trips exactly: ASCII PLY", "[io][roundtrip][large]") {
+  check_round_trip("ascii.ply", MeshFormat::PlyAscii);
+}
+TEST_CASE("a million-face mesh round-trips exactly: binary PLY", "[io][roundtrip][large]") {
+  check_round_trip("binary.ply", MeshFormat::PlyBinary);
 }
 
 TEST_CASE("the fast paths read what the exact readers read", "[io][fast]") {

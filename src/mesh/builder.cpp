@@ -25,31 +25,36 @@ std::size_t map_vertices(const Topology& t, IsolatedVertices mode, std::vector<I
   return t.n_vertices - kept;
 }
 
-// Turns mate into each corner's halfedge, in place: a corner that opens an edge (its mate
-// comes later, or it has none) gets 2e for the next edge e, its mate 2e+1. An unpaired
-// corner's 2e+1 is a boundary halfedge. Returns the number of edges.
-Index number_halfedges(std::vector<Index>& mate) {
+// A corner opens a new edge unless its mate came first.
+Index count_edges(const std::vector<Index>& mate) {
   Index n_edges = 0;
-  for (Index c = 0; c < mate.size(); ++c) {
-    const Index m = mate[c];
-    mate[c] = !is_corner(m) || m > c ? 2 * n_edges++ : mate[m] ^ 1u;  // mate[m] is done
-  }
+  for (Index c = 0; c < mate.size(); ++c) n_edges += !is_corner(mate[c]) || mate[c] > c;
   return n_edges;
 }
 
-// The halfedge records at their final size: each face's cycle in soup order, then the
-// boundary halfedges (those without a face), each from its twin's tip.
-std::vector<HalfedgeRecord> emit_records(const PolygonSoup& soup, const std::vector<Index>& halfedge,
-                                         const std::vector<Index>& map, Index n_edges,
-                                         std::vector<Index>& face_halfedge) {
-  std::vector<HalfedgeRecord> records(2 * std::size_t(n_edges));
-  face_halfedge.resize(soup.n_faces());
-  for (std::size_t f = 0; f < soup.n_faces(); ++f) {
-    const Index begin = Index(soup.face_begin[f]), end = Index(soup.face_begin[f + 1]);
+// Turns mate into each corner's halfedge, in place, and writes its origin: a corner that
+// opens an edge gets 2e for the next edge e, its mate 2e+1 (mate[m] is already done). An
+// unpaired corner's 2e+1 is a boundary halfedge.
+void number_halfedges(std::vector<Index>& mate, const std::vector<Index>& corners,
+                      const std::vector<Index>& map, std::vector<HalfedgeRecord>& records) {
+  Index n_edges = 0;
+  for (Index c = 0; c < mate.size(); ++c) {
+    const Index m = mate[c];
+    mate[c] = !is_corner(m) || m > c ? 2 * n_edges++ : mate[m] ^ 1u;
+    records[mate[c]].vertex = map[corners[c]];
+  }
+}
+
+// Each face's cycle, in soup order, and each boundary halfedge's origin (its twin's tip).
+std::vector<Index> link_faces(const std::vector<std::size_t>& face_begin,
+                              const std::vector<Index>& halfedge,
+                              std::vector<HalfedgeRecord>& records) {
+  std::vector<Index> face_halfedge(face_begin.size() - 1);
+  for (Index f = 0; f < face_halfedge.size(); ++f) {
+    const Index begin = Index(face_begin[f]), end = Index(face_begin[f + 1]);
     for (Index c = begin; c < end; ++c) {
       const Index h = halfedge[c], n = halfedge[c + 1 == end ? begin : c + 1];
-      records[h].vertex = map[soup.corners[c]];
-      records[h].face = Index(f);
+      records[h].face = f;
       records[h].next = n;
       records[n].prev = h;
     }
@@ -57,22 +62,28 @@ std::vector<HalfedgeRecord> emit_records(const PolygonSoup& soup, const std::vec
   }
   for (Index h = 1; h < records.size(); h += 2)
     if (records[h].face == kNoIndex) records[h].vertex = records[records[h ^ 1u].next].vertex;
-  return records;
+  return face_halfedge;
 }
 
-// Gives every vertex its outgoing halfedge (the last corner's in soup order, the boundary
-// one on the boundary) and links every boundary halfedge x->y to the boundary halfedge
-// leaving y (unique, as no vertex is complex).
-std::vector<Index> link_boundary(const std::vector<Index>& halfedge, std::size_t n_vertices,
+// Gives every vertex its outgoing halfedge (the last corner's in soup order, found by
+// walking the faces, or the boundary one on the boundary) and links every boundary
+// halfedge x->y to the boundary halfedge leaving y (unique, as no vertex is complex).
+std::vector<Index> link_boundary(const std::vector<Index>& face_halfedge, std::size_t n_vertices,
                                  std::vector<HalfedgeRecord>& records) {
   std::vector<Index> out(n_vertices, kNoIndex);
-  for (const Index h : halfedge) out[records[h].vertex] = h;
-  for (const Index h : halfedge)
-    if (records[h ^ 1u].face == kNoIndex) out[records[h ^ 1u].vertex] = h ^ 1u;
-  for (const Index h : halfedge) {
-    const Index b = h ^ 1u;
-    if (records[b].face != kNoIndex) continue;
-    const Index n = out[records[h].vertex];  // b ends where h starts
+  for (const Index start : face_halfedge) {
+    Index h = start;
+    do {
+      out[records[h].vertex] = h;
+      h = records[h].next;
+    } while (h != start);
+  }
+  const auto is_boundary = [&](Index h) { return (h & 1u) && records[h].face == kNoIndex; };
+  for (Index b = 1; b < records.size(); b += 2)
+    if (is_boundary(b)) out[records[b].vertex] = b;
+  for (Index b = 1; b < records.size(); b += 2) {
+    if (!is_boundary(b)) continue;
+    const Index n = out[records[b ^ 1u].vertex];  // b ends where its twin starts
     records[b].next = n;
     records[n].prev = b;
   }
@@ -91,24 +102,28 @@ std::vector<glm::dvec3> kept_positions(PolygonSoup* owned, const PolygonSoup& so
 }
 
 // The mesh of a soup that passed every check, written straight into arrays of the final
-// size. The analysis' scratch is released first, so the peak is the soup, one index per
-// corner and the mesh. `owned` is the soup when the caller gave it up (its positions move).
+// size. Each array is released as soon as the next step does not need it (the analysis'
+// scratch first, then an owned soup's corners and face offsets), so the peak is about the
+// mesh plus one index per corner and the soup's face offsets. `owned` is the soup when the
+// caller gave it up: its positions move into the mesh and it is left empty.
 BuildResult emit(Topology& t, const BuildOptions& options, PolygonSoup* owned) {
   BuildResult result;
   result.dropped_isolated = map_vertices(t, options.isolated, result.vertex_map);
   const std::size_t n_kept = t.n_vertices - result.dropped_isolated;
   std::vector<Index> halfedge = std::move(t.mate);
   const PolygonSoup& soup = *t.soup;
-  t = Topology{};  // the analysis' scratch is not needed any more
-  const Index n_edges = number_halfedges(halfedge);
-  std::vector<Index> face_halfedge;
-  std::vector<HalfedgeRecord> records =
-      emit_records(soup, halfedge, result.vertex_map, n_edges, face_halfedge);
-  std::vector<Index> vertex_halfedge = link_boundary(halfedge, n_kept, records);
+  t = Topology{};
+  std::vector<HalfedgeRecord> records(2 * std::size_t(count_edges(halfedge)));
+  number_halfedges(halfedge, soup.corners, result.vertex_map, records);
+  if (owned != nullptr) owned->corners = {};
+  std::vector<Index> face_halfedge = link_faces(soup.face_begin, halfedge, records);
   halfedge = {};
+  if (owned != nullptr) owned->face_begin = {};
+  std::vector<Index> vertex_halfedge = link_boundary(face_halfedge, n_kept, records);
   result.mesh.adopt_storage(std::move(records), std::move(vertex_halfedge),
                             kept_positions(owned, soup, result.vertex_map, n_kept),
                             std::move(face_halfedge));
+  if (owned != nullptr) *owned = PolygonSoup{};
   return result;
 }
 

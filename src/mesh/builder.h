@@ -65,8 +65,8 @@ std::vector<BuildProblem> check_soup(const PolygonSoup& soup, const BuildOptions
 // \throw BuildError listing every problem (up to options.max_problems); InvalidInput as
 // check_soup.
 BuildResult build_mesh(const PolygonSoup& soup, const BuildOptions& options = {});
-// The same, taking the soup's positions into the mesh instead of copying them (the soup is
-// left valid but unspecified, whether it builds or throws).
+// The same, consuming the soup: its positions move into the mesh and its arrays are freed
+// as the mesh is filled, for a lower peak. Left empty when it builds, unchanged when it throws.
 BuildResult build_mesh(PolygonSoup&& soup, const BuildOptions& options = {});
 
 // Shorthand for build_mesh(soup).mesh.

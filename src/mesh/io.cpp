@@ -13,7 +13,13 @@
 #include <cstring>
 #include <filesystem>
 #include <memory>
+#include <string_view>
 #include <utility>
+
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "mesh/io_detail.h"
 
@@ -43,28 +49,68 @@ void check_readable_path(const std::string& path) {
   if (!fs::is_regular_file(st)) throw IOError(path, "", "not a regular file");
 }
 
-// One read into a buffer of the file's size (no growing, no second copy), then more reads
-// only if the file grew meanwhile, so memory still follows the bytes actually there.
-std::string load_file(const std::string& path) {
-  FilePtr file(std::fopen(path.c_str(), "rb"));
-  if (!file) throw IOError(path, "", "cannot open file (" + errno_text(errno) + ")");
-  std::error_code ec;
-  const std::uintmax_t expected = fs::file_size(path, ec);
-  std::string bytes;
-  if (!ec && expected > 0 && expected < bytes.max_size()) {
-    bytes.resize(static_cast<std::size_t>(expected));
-    bytes.resize(std::fread(bytes.data(), 1, bytes.size(), file.get()));
+// The whole file in one buffer of its size, filled by one read: mapped memory of its own
+// rather than the heap, so that freeing it gives the pages back at once (a freed heap block
+// of tens of MB would also raise malloc's mmap threshold and keep later arrays resident).
+class FileBytes {
+ public:
+  explicit FileBytes(const std::string& path) {
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) throw IOError(path, "", "cannot open file (" + errno_text(errno) + ")");
+    try {
+      read_all(fd, path);
+    } catch (...) {
+      ::close(fd);
+      release();
+      throw;
+    }
+    ::close(fd);
+    if (size_ == 0) {
+      release();
+      throw IOError(path, "", "file is empty");
+    }
   }
-  char chunk[1 << 16];
-  std::size_t got = 0;
-  while (!std::ferror(file.get()) && (got = std::fread(chunk, 1, sizeof chunk, file.get())) > 0)
-    bytes.append(chunk, got);
-  if (std::ferror(file.get())) {
-    throw IOError(path, "", "read error (" + errno_text(errno) + ")");
+  FileBytes(const FileBytes&) = delete;
+  FileBytes& operator=(const FileBytes&) = delete;
+  ~FileBytes() { release(); }
+
+  std::string_view view() const { return {data_, size_}; }
+
+ private:
+  // Reads up to the size fstat gives; a file that grows meanwhile gets a larger buffer.
+  void read_all(int fd, const std::string& path) {
+    struct stat st {};
+    if (::fstat(fd, &st) != 0) throw IOError(path, "", "cannot stat file (" + errno_text(errno) + ")");
+    std::size_t capacity = static_cast<std::size_t>(std::max<off_t>(st.st_size, 0)) + 1;
+    for (;;) {
+      reserve(capacity, path);
+      while (size_ < capacity_) {
+        const ssize_t got = ::read(fd, data_ + size_, capacity_ - size_);
+        if (got < 0 && errno == EINTR) continue;
+        if (got < 0) throw IOError(path, "", "read error (" + errno_text(errno) + ")");
+        if (got == 0) return;
+        size_ += static_cast<std::size_t>(got);
+      }
+      capacity = 2 * capacity_;
+    }
   }
-  if (bytes.empty()) throw IOError(path, "", "file is empty");
-  return bytes;
-}
+  void reserve(std::size_t capacity, const std::string& path) {
+    void* fresh = ::mmap(nullptr, capacity, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (fresh == MAP_FAILED) throw IOError(path, "", "out of memory reading the file");
+    if (size_ > 0) std::memcpy(fresh, data_, size_);
+    release();
+    data_ = static_cast<char*>(fresh);
+    capacity_ = capacity;
+  }
+  void release() {
+    if (data_ != nullptr) ::munmap(data_, capacity_);
+    data_ = nullptr;
+  }
+
+  char* data_ = nullptr;
+  std::size_t size_ = 0;
+  std::size_t capacity_ = 0;
+};
 
 void store_file(const std::string& path, const std::string& bytes) {
   FilePtr file(std::fopen(path.c_str(), "wb"));
@@ -111,7 +157,8 @@ void check_writable_soup(const PolygonSoup& soup) {
 detail::SoupRead read_any(const std::string& path, bool is_exact = false) {
   check_readable_path(path);
   const MeshFormat format = format_from_path(path);
-  const std::string bytes = load_file(path);
+  const FileBytes file(path);
+  const std::string_view bytes = file.view();
   switch (format) {
     case MeshFormat::Obj: return detail::read_obj(bytes, path, is_exact);
     case MeshFormat::Off: return detail::read_off(bytes, path, is_exact);
