@@ -112,14 +112,17 @@ class FileBytes {
   std::size_t capacity_ = 0;
 };
 
-void store_file(const std::string& path, const std::string& bytes) {
+// Opens the file, lets `write` fill it through a sink and closes it. \throw IOError.
+template <class Write>
+void store_file(const std::string& path, const Write& write) {
   FilePtr file(std::fopen(path.c_str(), "wb"));
   if (!file) throw IOError(path, "", "cannot open file for writing (" + errno_text(errno) + ")");
-  const bool is_written = std::fwrite(bytes.data(), 1, bytes.size(), file.get()) == bytes.size();
-  const int err = errno;
+  detail::OutSink sink(file.get());
+  write(sink);
+  sink.flush();
   const bool is_closed = std::fclose(file.release()) == 0;
-  if (!is_written || !is_closed) {
-    throw IOError(path, "", "write failed (" + errno_text(is_written ? errno : err) + ")");
+  if (!sink.ok() || !is_closed) {
+    throw IOError(path, "", "write failed (" + errno_text(sink.ok() ? errno : sink.error()) + ")");
   }
 }
 
@@ -211,14 +214,14 @@ PolygonSoup read_soup(const std::string& path) { return read_any(path).soup; }
 void write_soup(const PolygonSoup& soup, const std::string& path, std::optional<MeshFormat> format) {
   const MeshFormat fmt = format ? *format : format_from_path(path);
   check_writable_soup(soup);
-  std::string bytes;
-  switch (fmt) {
-    case MeshFormat::Obj: bytes = detail::write_obj(soup); break;
-    case MeshFormat::Off: bytes = detail::write_off(soup); break;
-    case MeshFormat::PlyAscii: bytes = detail::write_ply(soup, false); break;
-    case MeshFormat::PlyBinary: bytes = detail::write_ply(soup, true); break;
-  }
-  store_file(path, bytes);
+  store_file(path, [&](detail::OutSink& sink) {
+    switch (fmt) {
+      case MeshFormat::Obj: return detail::write_obj(soup, sink);
+      case MeshFormat::Off: return detail::write_off(soup, sink);
+      case MeshFormat::PlyAscii: return detail::write_ply(soup, false, sink);
+      case MeshFormat::PlyBinary: return detail::write_ply(soup, true, sink);
+    }
+  });
 }
 
 BuildResult read_mesh(const std::string& path, const BuildOptions& options) {
@@ -238,6 +241,14 @@ void write_mesh(const Mesh& mesh, const std::string& path, std::optional<MeshFor
 // ---- shared text helpers ----
 
 namespace detail {
+
+void OutSink::flush() {
+  if (error_ == 0 && !buffer_.empty() &&
+      std::fwrite(buffer_.data(), 1, buffer_.size(), file_) != buffer_.size()) {
+    error_ = errno != 0 ? errno : EIO;
+  }
+  buffer_.clear();
+}
 
 bool LineCursor::next(std::string_view& line) {
   if (pos_ >= text_.size()) return false;

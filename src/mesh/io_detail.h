@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <string>
 #include <span>
 #include <string_view>
@@ -40,10 +41,31 @@ bool fast_read_off_body(std::string_view body, std::uint64_t n_vertices, std::ui
 // OBJ with "v", plain-index "f", "vt", "vn", comments and group/material names only.
 bool fast_read_obj(std::string_view text, PolygonSoup& soup);
 
-// Each writer returns the file's bytes; the soup has been checked by write_soup [O(size)].
-std::string write_obj(const PolygonSoup& soup);
-std::string write_off(const PolygonSoup& soup);
-std::string write_ply(const PolygonSoup& soup, bool is_binary);
+// Where a writer puts the file's bytes: it appends to text() and calls flush_if_full()
+// after each element, so the file goes out in chunks of about a megabyte instead of being
+// built whole in memory. A failed write is kept (ok(), error()) and later bytes dropped.
+class OutSink {
+ public:
+  explicit OutSink(std::FILE* file) : file_(file) { buffer_.reserve(kChunk + kChunk / 4); }
+  std::string& text() { return buffer_; }
+  void flush_if_full() {
+    if (buffer_.size() >= kChunk) flush();
+  }
+  void flush();
+  bool ok() const { return error_ == 0; }
+  int error() const { return error_; }
+
+ private:
+  static constexpr std::size_t kChunk = std::size_t(1) << 20;
+  std::FILE* file_;
+  std::string buffer_;
+  int error_ = 0;
+};
+
+// Each writer writes the whole file; the soup has been checked by write_soup [O(size)].
+void write_obj(const PolygonSoup& soup, OutSink& sink);
+void write_off(const PolygonSoup& soup, OutSink& sink);
+void write_ply(const PolygonSoup& soup, bool is_binary, OutSink& sink);
 
 // ---- PLY header (ply_header.cpp), used by the PLY body reader in ply.cpp ----
 

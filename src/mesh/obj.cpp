@@ -245,12 +245,13 @@ SoupRead read_obj(std::string_view text, const std::string& file, bool is_exact)
   return out;
 }
 
-std::string write_obj(const PolygonSoup& soup) {
-  std::string out = "# written by DGP Lab\n";
-  out.reserve(soup.positions.size() * 40 + soup.corners.size() * 8 + out.size());
+void write_obj(const PolygonSoup& soup, OutSink& sink) {
+  std::string& out = sink.text();
+  out += "# written by DGP Lab\n";
   for (const glm::dvec3& p : soup.positions) {
     out += "v ";
     append_position_line(out, p);
+    sink.flush_if_full();
   }
   for (std::size_t f = 0; f < soup.n_faces(); ++f) {
     out += 'f';
@@ -259,8 +260,8 @@ std::string write_obj(const PolygonSoup& soup) {
       append_uint(out, std::uint64_t{v} + 1);
     }
     out += '\n';
+    sink.flush_if_full();
   }
-  return out;
 }
 
 }  // namespace dgp::detail

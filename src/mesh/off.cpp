@@ -160,16 +160,21 @@ SoupRead read_off(std::string_view text, const std::string& file, bool is_exact)
   return OffReader(skip_bom(text), file).run(is_exact);
 }
 
-std::string write_off(const PolygonSoup& soup) {
-  std::string out = "OFF\n";
-  out.reserve(soup.positions.size() * 40 + soup.corners.size() * 8 + 32);
+void write_off(const PolygonSoup& soup, OutSink& sink) {
+  std::string& out = sink.text();
+  out += "OFF\n";
   append_uint(out, soup.positions.size());
   out += ' ';
   append_uint(out, soup.n_faces());
   out += " 0\n";
-  for (const glm::dvec3& p : soup.positions) append_position_line(out, p);
-  for (std::size_t f = 0; f < soup.n_faces(); ++f) append_counted_face_line(out, soup.face(f));
-  return out;
+  for (const glm::dvec3& p : soup.positions) {
+    append_position_line(out, p);
+    sink.flush_if_full();
+  }
+  for (std::size_t f = 0; f < soup.n_faces(); ++f) {
+    append_counted_face_line(out, soup.face(f));
+    sink.flush_if_full();
+  }
 }
 
 }  // namespace dgp::detail

@@ -260,18 +260,19 @@ SoupRead read_ply(std::string_view data, const std::string& file, bool is_exact)
   return PlyBody<BinarySource>(header, source, file).run();
 }
 
-std::string write_ply(const PolygonSoup& soup, bool is_binary) {
+void write_ply(const PolygonSoup& soup, bool is_binary, OutSink& sink) {
   std::size_t max_degree = 0;
   for (std::size_t f = 0; f < soup.n_faces(); ++f) max_degree = std::max(max_degree, soup.face(f).size());
   const bool is_wide_count = max_degree > UCHAR_MAX;
-  std::string out = ply_header(soup, is_binary, is_wide_count);
-  out.reserve(out.size() + soup.positions.size() * 40 + soup.corners.size() * 8);
+  std::string& out = sink.text();
+  out += ply_header(soup, is_binary, is_wide_count);
   for (const glm::dvec3& p : soup.positions) {
-    if (!is_binary) {
+    if (is_binary) {
+      for (int axis = 0; axis < 3; ++axis) append_binary(out, &p[axis], sizeof(double));
+    } else {
       append_position_line(out, p);
-      continue;
     }
-    for (int axis = 0; axis < 3; ++axis) append_binary(out, &p[axis], sizeof(double));
+    sink.flush_if_full();
   }
   for (std::size_t f = 0; f < soup.n_faces(); ++f) {
     const auto face = soup.face(f);
@@ -284,8 +285,8 @@ std::string write_ply(const PolygonSoup& soup, bool is_binary) {
     } else {
       append_counted_face_line(out, face);
     }
+    sink.flush_if_full();
   }
-  return out;
 }
 
 }  // namespace dgp::detail
