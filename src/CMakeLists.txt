@@ -2,6 +2,7 @@ add_library(dgp_mesh
   mesh/mesh.cpp
   mesh/gc.cpp
   mesh/soup.cpp
+  mesh/big_array.cpp
   mesh/builder.cpp
   mesh/builder_checks.cpp
   mesh/builder_messages.cpp

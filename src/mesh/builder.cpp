@@ -7,6 +7,7 @@
 
 #include <utility>
 
+#include "mesh/big_array.h"
 #include "mesh/builder_impl.h"
 
 namespace dgp {
@@ -113,7 +114,10 @@ BuildResult emit(Topology& t, const BuildOptions& options, PolygonSoup* owned) {
   std::vector<Index> halfedge = std::move(t.mate);
   const PolygonSoup& soup = *t.soup;
   t = Topology{};
-  std::vector<HalfedgeRecord> records(2 * std::size_t(count_edges(halfedge)));
+  const std::size_t n_halfedges = 2 * std::size_t(count_edges(halfedge));
+  std::vector<HalfedgeRecord> records;
+  detail::reserve_huge(records, n_halfedges);
+  records.resize(n_halfedges);
   number_halfedges(halfedge, soup.corners, result.vertex_map, records);
   if (owned != nullptr) owned->corners = {};
   std::vector<Index> face_halfedge = link_faces(soup.face_begin, halfedge, records);

@@ -8,6 +8,7 @@
 #include <string>
 #include <utility>
 
+#include "mesh/big_array.h"
 #include "mesh/builder_impl.h"
 
 namespace dgp::build {
@@ -145,6 +146,7 @@ void group_edges(Topology& t) {
     if (t.succ[c] != kNoIndex) ++start[std::min(t.origin(c), t.target(c)) + 1];
   for (Index v = 0; v < nv; ++v) start[v + 1] += start[v];
   std::vector<Index>& bucket = t.scratch.corners;
+  detail::reserve_huge(bucket, start[nv]);
   bucket.resize(start[nv]);
   for (Index c = 0; c < nc; ++c)
     if (t.succ[c] != kNoIndex) bucket[start[std::min(t.origin(c), t.target(c))]++] = c;
@@ -265,6 +267,8 @@ Topology analyse(const PolygonSoup& soup, const BuildOptions& options, const cha
   t.n_vertices = soup.positions.size();
   t.vertex_used.assign(t.n_vertices, 0);
   t.vertex_unchecked.assign(t.n_vertices, 0);
+  detail::reserve_huge(t.succ, soup.corners.size());
+  detail::reserve_huge(t.mate, soup.corners.size());
   t.succ.assign(soup.corners.size(), kNoIndex);
   t.mate.assign(soup.corners.size(), kUnpaired);
   std::vector<Index> stamp;  // allocated by the first face of more than 8 corners

@@ -21,6 +21,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "mesh/big_array.h"
 #include "mesh/io_detail.h"
 
 namespace dgp {
@@ -97,6 +98,7 @@ class FileBytes {
   void reserve(std::size_t capacity, const std::string& path) {
     void* fresh = ::mmap(nullptr, capacity, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
     if (fresh == MAP_FAILED) throw IOError(path, "", "out of memory reading the file");
+    detail::advise_huge_pages(fresh, capacity);
     if (size_ > 0) std::memcpy(fresh, data_, size_);
     release();
     data_ = static_cast<char*>(fresh);

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <cstring>
 
+#include "mesh/big_array.h"
 #include "mesh/io_detail.h"
 
 namespace dgp::detail {
@@ -213,6 +214,7 @@ bool ply_vertices(const PlyHeader& h, const PlyElement& e, std::string_view& bod
     offset[axis] = at;
     type[axis] = e.properties[h.xyz[axis]].type;
   }
+  reserve_huge(soup.positions, e.count);
   soup.positions.resize(e.count);
   const auto* item = reinterpret_cast<const unsigned char*>(body.data());
   for (glm::dvec3& p : soup.positions) {
@@ -240,8 +242,8 @@ bool ply_faces(const PlyHeader& h, const PlyElement& e, std::uint64_t n_vertices
   if (!is_integral(list.count_type) || !is_integral(list.type)) return false;
   const std::size_t count_size = scalar_size(list.count_type), index_size = scalar_size(list.type);
   const bool is_int32 = index_size == 4;
-  soup.face_begin.reserve(e.count + 1);
-  soup.corners.reserve(std::min<std::uint64_t>(3 * e.count, body.size() / index_size));
+  reserve_huge(soup.face_begin, e.count + 1);
+  reserve_huge(soup.corners, std::min<std::uint64_t>(3 * e.count, body.size() / index_size));
   const auto* p = reinterpret_cast<const unsigned char*>(body.data());
   const auto* const end = p + body.size();
   for (std::uint64_t f = 0; f < e.count; ++f) {
@@ -280,7 +282,7 @@ bool ply_faces(const PlyHeader& h, const PlyElement& e, std::uint64_t n_vertices
 bool fast_read_off_body(std::string_view body, std::uint64_t n_vertices, std::uint64_t n_faces,
                         PolygonSoup& soup) {
   TextCursor in{body.data(), body.data() + body.size()};
-  soup.corners.reserve(std::min<std::uint64_t>(3 * n_faces, body.size() / 2));
+  reserve_huge(soup.corners, std::min<std::uint64_t>(3 * n_faces, body.size() / 2));
   if (fast_off(in, n_vertices, n_faces, soup)) return true;
   clear(soup);
   return false;
@@ -288,9 +290,9 @@ bool fast_read_off_body(std::string_view body, std::uint64_t n_vertices, std::ui
 
 bool fast_read_obj(std::string_view text, PolygonSoup& soup) {
   const ObjCounts counts = count_obj(text);
-  soup.positions.reserve(counts.vertices);
-  soup.corners.reserve(counts.corners);
-  soup.face_begin.reserve(counts.faces + 1);
+  reserve_huge(soup.positions, counts.vertices);
+  reserve_huge(soup.corners, counts.corners);
+  reserve_huge(soup.face_begin, counts.faces + 1);
   TextCursor in{text.data(), text.data() + text.size()};
   std::int64_t max_index = 0;
   for (in.skip_space(); !in.at_end(); in.skip_space()) {

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 
+#include "mesh/big_array.h"
 #include "mesh/errors.h"
 #include "mesh/io_detail.h"
 
@@ -93,8 +94,8 @@ class OffReader {
            std::to_string(n_faces_) + " faces, more than the remaining " +
            std::to_string(cursor_.remaining()) + " bytes can hold (truncated file?)");
     }
-    out_.soup.positions.reserve(n_vertices_);
-    out_.soup.face_begin.reserve(n_faces_ + 1);
+    reserve_huge(out_.soup.positions, n_vertices_);
+    reserve_huge(out_.soup.face_begin, n_faces_ + 1);
     out_.face_lines.reserve(n_faces_);
   }
 
