@@ -14,7 +14,7 @@ function(dgp_add_test name)
 endfunction()
 
 dgp_add_test(mesh_core_test mesh_core_test.cpp)
-dgp_add_test(builder_test builder_test.cpp builder_fuzz_test.cpp)
+dgp_add_test(builder_test builder_test.cpp builder_fuzz_test.cpp builder_owned_test.cpp)
 dgp_add_test(validate_test validate_test.cpp validate_local_test.cpp)
 dgp_add_test(io_test io_test.cpp io_bad_input_test.cpp io_large_test.cpp)
 dgp_add_test(primitives_test primitives_test.cpp)

@@ -19,4 +19,10 @@ void reserve_huge(std::vector<T>& array, std::size_t n) {
   advise_huge_pages(array.data(), n * sizeof(T));
 }
 
+// Frees the storage now (v = {} would only clear it, keeping the capacity).
+template <class T>
+void free_array(std::vector<T>& array) {
+  std::vector<T>().swap(array);
+}
+
 }  // namespace dgp::detail

@@ -5,6 +5,7 @@
 // halfedge runs from its first soup corner to its second.
 #include "mesh/builder.h"
 
+#include <numeric>
 #include <utility>
 
 #include "mesh/big_array.h"
@@ -17,8 +18,10 @@ using build::is_corner;
 using build::Topology;
 
 // Soup vertex -> mesh vertex; isolated vertices get kNoIndex when dropped. Returns the
-// number dropped.
+// number dropped. When all are kept the map is the identity and is left empty until the
+// mesh is done (one array fewer at the peak).
 std::size_t map_vertices(const Topology& t, IsolatedVertices mode, std::vector<Index>& map) {
+  if (mode == IsolatedVertices::Keep) return 0;
   map.assign(t.n_vertices, kNoIndex);
   Index kept = 0;
   for (Index v = 0; v < t.n_vertices; ++v)
@@ -42,17 +45,20 @@ void number_halfedges(std::vector<Index>& mate, const std::vector<Index>& corner
   for (Index c = 0; c < mate.size(); ++c) {
     const Index m = mate[c];
     mate[c] = !is_corner(m) || m > c ? 2 * n_edges++ : mate[m] ^ 1u;
-    records[mate[c]].vertex = map[corners[c]];
+    records[mate[c]].vertex = map.empty() ? corners[c] : map[corners[c]];
   }
 }
 
 // Each face's cycle, in soup order, and each boundary halfedge's origin (its twin's tip).
-std::vector<Index> link_faces(const std::vector<std::size_t>& face_begin,
+// An empty face_begin stands for n_faces triangles.
+std::vector<Index> link_faces(const std::vector<std::size_t>& face_begin, std::size_t n_faces,
                               const std::vector<Index>& halfedge,
                               std::vector<HalfedgeRecord>& records) {
-  std::vector<Index> face_halfedge(face_begin.size() - 1);
-  for (Index f = 0; f < face_halfedge.size(); ++f) {
-    const Index begin = Index(face_begin[f]), end = Index(face_begin[f + 1]);
+  std::vector<Index> face_halfedge(n_faces);
+  const bool is_triangles = face_begin.empty();
+  for (Index f = 0; f < n_faces; ++f) {
+    const Index begin = is_triangles ? 3 * f : Index(face_begin[f]);
+    const Index end = is_triangles ? begin + 3 : Index(face_begin[f + 1]);
     for (Index c = begin; c < end; ++c) {
       const Index h = halfedge[c], n = halfedge[c + 1 == end ? begin : c + 1];
       records[h].face = f;
@@ -94,7 +100,8 @@ std::vector<Index> link_boundary(const std::vector<Index>& face_halfedge, std::s
 // The kept vertices' positions: the soup's own array when it may be taken and all are kept.
 std::vector<glm::dvec3> kept_positions(PolygonSoup* owned, const PolygonSoup& soup,
                                        const std::vector<Index>& map, std::size_t n_kept) {
-  if (owned != nullptr && n_kept == soup.positions.size()) return std::move(owned->positions);
+  if (map.empty() && owned != nullptr) return std::move(owned->positions);
+  if (map.empty()) return soup.positions;
   std::vector<glm::dvec3> positions;
   positions.reserve(n_kept);
   for (Index v = 0; v < map.size(); ++v)
@@ -102,11 +109,17 @@ std::vector<glm::dvec3> kept_positions(PolygonSoup* owned, const PolygonSoup& so
   return positions;
 }
 
+bool is_triangle_soup(const PolygonSoup& soup) {
+  for (std::size_t f = 0; f < soup.face_begin.size(); ++f)
+    if (soup.face_begin[f] != 3 * f) return false;
+  return true;
+}
+
 // The mesh of a soup that passed every check, written straight into arrays of the final
 // size. Each array is released as soon as the next step does not need it (the analysis'
-// scratch first, then an owned soup's corners and face offsets), so the peak is about the
-// mesh plus one index per corner and the soup's face offsets. `owned` is the soup when the
-// caller gave it up: its positions move into the mesh and it is left empty.
+// scratch first, then an owned soup's face offsets if all faces are triangles, and its
+// corners), so the peak is about the mesh plus one index per corner. `owned` is the soup
+// when the caller gave it up: its positions move into the mesh and it is left empty.
 BuildResult emit(Topology& t, const BuildOptions& options, PolygonSoup* owned) {
   BuildResult result;
   result.dropped_isolated = map_vertices(t, options.isolated, result.vertex_map);
@@ -114,20 +127,26 @@ BuildResult emit(Topology& t, const BuildOptions& options, PolygonSoup* owned) {
   std::vector<Index> halfedge = std::move(t.mate);
   const PolygonSoup& soup = *t.soup;
   t = Topology{};
+  const std::size_t n_faces = soup.n_faces();
+  if (owned != nullptr && is_triangle_soup(soup)) detail::free_array(owned->face_begin);
   const std::size_t n_halfedges = 2 * std::size_t(count_edges(halfedge));
   std::vector<HalfedgeRecord> records;
   detail::reserve_huge(records, n_halfedges);
   records.resize(n_halfedges);
   number_halfedges(halfedge, soup.corners, result.vertex_map, records);
-  if (owned != nullptr) owned->corners = {};
-  std::vector<Index> face_halfedge = link_faces(soup.face_begin, halfedge, records);
-  halfedge = {};
-  if (owned != nullptr) owned->face_begin = {};
+  if (owned != nullptr) detail::free_array(owned->corners);
+  std::vector<Index> face_halfedge = link_faces(soup.face_begin, n_faces, halfedge, records);
+  detail::free_array(halfedge);
+  if (owned != nullptr) detail::free_array(owned->face_begin);
   std::vector<Index> vertex_halfedge = link_boundary(face_halfedge, n_kept, records);
   result.mesh.adopt_storage(std::move(records), std::move(vertex_halfedge),
                             kept_positions(owned, soup, result.vertex_map, n_kept),
                             std::move(face_halfedge));
   if (owned != nullptr) *owned = PolygonSoup{};
+  if (options.isolated == IsolatedVertices::Keep) {
+    result.vertex_map.resize(n_kept);
+    std::iota(result.vertex_map.begin(), result.vertex_map.end(), Index(0));
+  }
   return result;
 }
 
