@@ -215,14 +215,14 @@ bool ply_vertices(const PlyHeader& h, const PlyElement& e, std::string_view& bod
     type[axis] = e.properties[h.xyz[axis]].type;
   }
   reserve_huge(soup.positions, e.count);
-  soup.positions.resize(e.count);
   const auto* item = reinterpret_cast<const unsigned char*>(body.data());
-  for (glm::dvec3& p : soup.positions) {
+  for (std::uint64_t v = 0; v < e.count; ++v, item += stride) {
+    glm::dvec3 p;
     for (int axis = 0; axis < 3; ++axis) {
       p[axis] = load_scalar(type[axis], item + offset[axis]);
       if (!std::isfinite(p[axis])) return false;
     }
-    item += stride;
+    soup.positions.push_back(p);
   }
   body.remove_prefix(e.count * stride);
   return true;

@@ -38,6 +38,9 @@ class OffReader {
     read_header();
     const std::string_view body = text_.substr(text_.size() - cursor_.remaining());
     if (!is_exact && fast_read_off_body(body, n_vertices_, n_faces_, out_.soup)) return std::move(out_);
+    // Only the exact reader keeps lines. (Reserving them for the fast path too and freeing
+    // them unused would raise malloc's mmap threshold and keep the builder's arrays resident.)
+    out_.face_lines.reserve(n_faces_);
     for (std::uint64_t v = 0; v < n_vertices_; ++v) read_vertex(v);
     for (std::uint64_t f = 0; f < n_faces_; ++f) read_face(f);
     if (next_content()) fail("unexpected content after the last face");
@@ -96,7 +99,6 @@ class OffReader {
     }
     reserve_huge(out_.soup.positions, n_vertices_);
     reserve_huge(out_.soup.face_begin, n_faces_ + 1);
-    out_.face_lines.reserve(n_faces_);
   }
 
   void read_vertex(std::uint64_t v) {
