@@ -6,6 +6,8 @@
 // 0.3000000000000001). So a strict pre-scan of our own checks every line first, keeps the
 // positions it parses with std::from_chars (exact), and records each face's line and corner
 // count (tinyobjloader stores counts in an unsigned char: a 300-gon comes back as a 44-gon).
+// This is the exact reader: common files are read by the fast path (io_fast.cpp), which
+// needs neither, and come here only when it gives up.
 
 #include <tiny_obj_loader.h>
 
