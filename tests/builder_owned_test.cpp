@@ -1,6 +1,8 @@
 // Protects build_mesh(PolygonSoup&&), the path every file read takes: it must build the
 // very mesh build_mesh(const PolygonSoup&) builds (same records, same vertex map), leave
-// the soup empty when it builds and untouched when it throws.
+// the soup empty when it builds and untouched when it throws, with the same messages.
+// That path frees a triangle soup's face offsets before the analysis and gives the
+// corners back page by page as it reads them, which only large soups reach.
 
 #include "builder_soups.h"
 
@@ -31,7 +33,9 @@ TEST_CASE("build_mesh of a soup it may consume builds the same mesh", "[builder]
       {"quads", grid(4, 3)},
       {"closed", tetrahedron()},
       {"two components, mixed degrees", disjoint_union(grid(2, 2), tetrahedron())},
-      {"an isolated vertex", with_isolated}};
+      {"an isolated vertex", with_isolated},
+      {"large triangles, given back page by page", grid(400, 300, true)},
+      {"large quads, given back page by page", grid(300, 300)}};
   for (const auto& [name, soup] : soups) {
     for (const IsolatedVertices mode : {IsolatedVertices::Keep, IsolatedVertices::Drop}) {
       SECTION(std::string(name) + (mode == IsolatedVertices::Keep ? ", keep" : ", drop")) {
@@ -55,5 +59,41 @@ TEST_CASE("build_mesh of a soup it may consume leaves it untouched when it throw
   const PolygonSoup bad = from_faces(4, {{0, 1, 2}, {0, 1, 3}, {0, 1, 2}});  // edge (0, 1) x3
   PolygonSoup consumed = bad;
   CHECK_THROWS_AS(build_mesh(std::move(consumed), {}), BuildError);
+  CHECK(consumed == bad);
+}
+
+TEST_CASE("build_mesh of a soup it may consume reports what the copying build reports",
+          "[builder][owned]") {
+  // Triangles only, so the analysis runs without the face offsets: every face named in a
+  // message must still be the right one.
+  PolygonSoup bad = grid(6, 5, true);
+  bad.add_face({0, 1, 2});                        // edge (0, 1) a third time
+  bad.add_face({8, 7, 15});                       // against the orientation of its neighbours
+  bad.add_face({40, 41, 40});                     // repeated vertex
+  bad.add_face({2, 99, 3});                       // out of range
+  bad.positions[20].x = std::numeric_limits<double>::infinity();
+  BuildOptions options;
+  options.max_problems = 100;
+  std::vector<BuildProblem> copied, moved;
+  try {
+    build_mesh(bad, options);
+  } catch (const BuildError& e) {
+    copied = e.problems();
+  }
+  PolygonSoup consumed = bad;
+  try {
+    build_mesh(std::move(consumed), options);
+  } catch (const BuildError& e) {
+    moved = e.problems();
+  }
+  REQUIRE(copied.size() >= 5);
+  REQUIRE(moved.size() == copied.size());
+  for (std::size_t i = 0; i < copied.size(); ++i) {
+    CAPTURE(copied[i].message);
+    CHECK(moved[i].kind == copied[i].kind);
+    CHECK(moved[i].face == copied[i].face);
+    CHECK(moved[i].vertex == copied[i].vertex);
+    CHECK(moved[i].message == copied[i].message);
+  }
   CHECK(consumed == bad);
 }

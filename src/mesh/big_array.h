@@ -19,6 +19,28 @@ void reserve_huge(std::vector<T>& array, std::size_t n) {
   advise_huge_pages(array.data(), n * sizeof(T));
 }
 
+// Gives back the whole pages inside [data, data + bytes) (madvise(MADV_DONTNEED)): for an
+// array whose front has been read for the last time while later arrays are being filled.
+// The pages read as zeros afterwards; the block stays allocated until freed.
+void release_pages(const void* data, std::size_t bytes);
+
+// Releases array[0, end) page by page as a loop consumes it: call with the loop's position;
+// it releases once a further 1 MB has been passed.
+template <class T>
+class ConsumedFront {
+ public:
+  explicit ConsumedFront(const std::vector<T>& array) : array_(array) {}
+  void passed(std::size_t end) {
+    if ((end - released_) * sizeof(T) < (std::size_t(1) << 20)) return;
+    release_pages(array_.data(), end * sizeof(T));  // from the front: no page left between
+    released_ = end;
+  }
+
+ private:
+  const std::vector<T>& array_;
+  std::size_t released_ = 0;
+};
+
 // Frees the storage now (v = {} would only clear it, keeping the capacity).
 template <class T>
 void free_array(std::vector<T>& array) {

@@ -6,6 +6,7 @@
 #include "mesh/builder.h"
 
 #include <numeric>
+#include <malloc.h>
 #include <utility>
 
 #include "mesh/big_array.h"
@@ -36,25 +37,37 @@ Index count_edges(const std::vector<Index>& mate) {
   return n_edges;
 }
 
-// Turns mate into each corner's halfedge, in place, and writes its origin: a corner that
-// opens an edge gets 2e for the next edge e, its mate 2e+1 (mate[m] is already done). An
-// unpaired corner's 2e+1 is a boundary halfedge.
-void number_halfedges(std::vector<Index>& mate, const std::vector<Index>& corners,
+// Turns mate into each corner's halfedge, in place, and appends the records (reserved, not
+// filled first, so their pages are touched only as they are written): a corner that opens
+// an edge gets 2e for the next edge e, its mate 2e+1 (mate[m] is already done). An
+// unpaired corner's 2e+1 is a boundary halfedge. An owned soup's corners are given back as
+// they are read.
+void number_halfedges(std::vector<Index>& mate, const std::vector<Index>& corners, bool is_owned,
                       const std::vector<Index>& map, std::vector<HalfedgeRecord>& records) {
-  Index n_edges = 0;
+  detail::ConsumedFront<Index> read(corners);
   for (Index c = 0; c < mate.size(); ++c) {
-    const Index m = mate[c];
-    mate[c] = !is_corner(m) || m > c ? 2 * n_edges++ : mate[m] ^ 1u;
-    records[mate[c]].vertex = map.empty() ? corners[c] : map[corners[c]];
+    const Index m = mate[c], v = map.empty() ? corners[c] : map[corners[c]];
+    if (!is_corner(m) || m > c) {
+      mate[c] = Index(records.size());
+      records.push_back({kNoIndex, kNoIndex, v, kNoIndex});
+      records.push_back({});
+    } else {
+      mate[c] = mate[m] ^ 1u;
+      records[mate[c]].vertex = v;
+    }
+    if (is_owned) read.passed(c);
   }
 }
 
 // Each face's cycle, in soup order, and each boundary halfedge's origin (its twin's tip).
-// An empty face_begin stands for n_faces triangles.
+// An empty face_begin stands for n_faces triangles. The halfedge array is given back as it
+// is read.
 std::vector<Index> link_faces(const std::vector<std::size_t>& face_begin, std::size_t n_faces,
                               const std::vector<Index>& halfedge,
                               std::vector<HalfedgeRecord>& records) {
-  std::vector<Index> face_halfedge(n_faces);
+  std::vector<Index> face_halfedge;
+  detail::reserve_huge(face_halfedge, n_faces);
+  detail::ConsumedFront<Index> read(halfedge);
   const bool is_triangles = face_begin.empty();
   for (Index f = 0; f < n_faces; ++f) {
     const Index begin = is_triangles ? 3 * f : Index(face_begin[f]);
@@ -65,7 +78,8 @@ std::vector<Index> link_faces(const std::vector<std::size_t>& face_begin, std::s
       records[h].next = n;
       records[n].prev = h;
     }
-    face_halfedge[f] = halfedge[begin];
+    face_halfedge.push_back(halfedge[begin]);
+    read.passed(begin);
   }
   for (Index h = 1; h < records.size(); h += 2)
     if (records[h].face == kNoIndex) records[h].vertex = records[records[h ^ 1u].next].vertex;
@@ -109,31 +123,28 @@ std::vector<glm::dvec3> kept_positions(PolygonSoup* owned, const PolygonSoup& so
   return positions;
 }
 
-bool is_triangle_soup(const PolygonSoup& soup) {
-  for (std::size_t f = 0; f < soup.face_begin.size(); ++f)
-    if (soup.face_begin[f] != 3 * f) return false;
-  return true;
-}
-
 // The mesh of a soup that passed every check, written straight into arrays of the final
 // size. Each array is released as soon as the next step does not need it (the analysis'
-// scratch first, then an owned soup's face offsets if all faces are triangles, and its
-// corners), so the peak is about the mesh plus one index per corner. `owned` is the soup
-// when the caller gave it up: its positions move into the mesh and it is left empty.
+// scratch first; an owned triangle soup's face offsets are gone already), and the corners
+// of an owned soup and the per-corner halfedges page by page as they are read, while the
+// records are appended (touched as written), so the peak is the records and positions plus
+// one index per corner. `owned` is the soup when the caller gave it up: its positions move
+// into the mesh and it is left empty.
 BuildResult emit(Topology& t, const BuildOptions& options, PolygonSoup* owned) {
   BuildResult result;
   result.dropped_isolated = map_vertices(t, options.isolated, result.vertex_map);
   const std::size_t n_kept = t.n_vertices - result.dropped_isolated;
   std::vector<Index> halfedge = std::move(t.mate);
   const PolygonSoup& soup = *t.soup;
+  const std::size_t n_faces = t.n_faces;
   t = Topology{};
-  const std::size_t n_faces = soup.n_faces();
-  if (owned != nullptr && is_triangle_soup(soup)) detail::free_array(owned->face_begin);
+  // The scratch's smaller arrays came from the heap, which keeps freed blocks resident (up
+  // to twice malloc's raised mmap threshold, 16 MB here) unless asked to give them back.
+  ::malloc_trim(0);
   const std::size_t n_halfedges = 2 * std::size_t(count_edges(halfedge));
   std::vector<HalfedgeRecord> records;
   detail::reserve_huge(records, n_halfedges);
-  records.resize(n_halfedges);
-  number_halfedges(halfedge, soup.corners, result.vertex_map, records);
+  number_halfedges(halfedge, soup.corners, owned != nullptr, result.vertex_map, records);
   if (owned != nullptr) detail::free_array(owned->corners);
   std::vector<Index> face_halfedge = link_faces(soup.face_begin, n_faces, halfedge, records);
   detail::free_array(halfedge);
@@ -152,9 +163,11 @@ BuildResult emit(Topology& t, const BuildOptions& options, PolygonSoup* owned) {
 
 BuildResult analyse_and_emit(const PolygonSoup& soup, const BuildOptions& options,
                              PolygonSoup* owned) {
-  Topology t = build::analyse(soup, options, "build_mesh");
-  if (!t.problems.empty())
+  Topology t = build::analyse(soup, options, "build_mesh", owned);
+  if (!t.problems.empty()) {
+    if (owned != nullptr) build::restore_face_offsets(t, *owned);
     throw BuildError(build::format_problems(t, options.max_problems), t.problems.size());
+  }
   return emit(t, options, owned);
 }
 

@@ -44,8 +44,8 @@ std::pair<Index, Index> find_repeat(std::span<const Index> face, Index f, std::s
 // linked by succ; one that fails is left out of the edge and fan analysis, and so are fan
 // problems at its vertices (removing a face can split a fan that was fine).
 void check_face(Topology& t, Index f, std::vector<Index>& stamp) {
-  const std::span<const Index> face = t.soup->face(f);
-  const Index begin = Index(t.soup->face_begin[f]), d = Index(face.size());
+  const std::span<const Index> face = t.face(f);
+  const Index begin = t.face_begin(f), d = Index(face.size());
   bool is_in_range = true;
   for (Index k = 0; k < d; ++k) {
     if (face[k] < t.n_vertices) {
@@ -111,7 +111,7 @@ void tally_bucket(Topology& t, std::span<const Index> bucket, Index lo, EdgeTall
       e.second[hi] = c;
     } else if (e.first[hi] != kCut) {
       t.problems.push_back(
-          {BuildProblemKind::NonManifoldEdge, face_of(*t.soup, c), t.origin(c), e.first[hi], c});
+          {BuildProblemKind::NonManifoldEdge, t.face_of(c), t.origin(c), e.first[hi], c});
       flag_edge(t, c);
       e.first[hi] = kCut;
     }
@@ -131,7 +131,7 @@ void pair_bucket(Topology& t, std::span<const Index> bucket, Index lo, const Edg
     t.mate[c] = kCut;
     if (first == kCut || c == first) continue;
     t.problems.push_back(
-        {BuildProblemKind::InconsistentOrientation, face_of(*t.soup, c), t.origin(c), first, c});
+        {BuildProblemKind::InconsistentOrientation, t.face_of(c), t.origin(c), first, c});
     flag_edge(t, c);
   }
 }
@@ -214,7 +214,7 @@ void check_fans(Topology& t) {
     if (t.succ[c] != kNoIndex && !visited[c]) tally.add(t.origin(c), walk_fan(t, c, visited));
   for (Index v = 0; v < t.n_vertices; ++v)
     if (tally.fans[v] >= 2 && !t.vertex_unchecked[v])
-      t.problems.push_back({BuildProblemKind::ComplexVertex, face_of(*t.soup, tally.second[v]), v,
+      t.problems.push_back({BuildProblemKind::ComplexVertex, t.face_of(tally.second[v]), v,
                             tally.fans[v], tally.first[v]});
 }
 
@@ -260,11 +260,27 @@ void check_structure(const PolygonSoup& soup, const char* caller) {
                        std::to_string(soup.corners.size()) + " corners)");
 }
 
-Topology analyse(const PolygonSoup& soup, const BuildOptions& options, const char* caller) {
+namespace {
+
+bool is_triangle_soup(const PolygonSoup& soup) {
+  for (std::size_t f = 0; f < soup.face_begin.size(); ++f)
+    if (soup.face_begin[f] != 3 * f) return false;
+  return true;
+}
+
+}  // namespace
+
+Topology analyse(const PolygonSoup& soup, const BuildOptions& options, const char* caller,
+                 PolygonSoup* owned) {
   check_structure(soup, caller);
   Topology t;
   t.soup = &soup;
   t.n_vertices = soup.positions.size();
+  t.n_faces = soup.n_faces();
+  if (owned != nullptr && is_triangle_soup(soup)) {
+    detail::free_array(owned->face_begin);
+    t.is_triangles = true;
+  }
   t.vertex_used.assign(t.n_vertices, 0);
   t.vertex_unchecked.assign(t.n_vertices, 0);
   detail::reserve_huge(t.succ, soup.corners.size());
@@ -272,11 +288,17 @@ Topology analyse(const PolygonSoup& soup, const BuildOptions& options, const cha
   t.succ.assign(soup.corners.size(), kNoIndex);
   t.mate.assign(soup.corners.size(), kUnpaired);
   std::vector<Index> stamp;  // allocated by the first face of more than 8 corners
-  for (Index f = 0; f < soup.n_faces(); ++f) check_face(t, f, stamp);
+  for (Index f = 0; f < t.n_faces; ++f) check_face(t, f, stamp);
   group_edges(t);
   check_fans(t);
   check_positions(t, options);
   return t;
+}
+
+void restore_face_offsets(const Topology& topology, PolygonSoup& owned) {
+  if (!topology.is_triangles) return;
+  owned.face_begin.resize(topology.n_faces + 1);
+  for (std::size_t f = 0; f <= topology.n_faces; ++f) owned.face_begin[f] = 3 * f;
 }
 
 }  // namespace dgp::build

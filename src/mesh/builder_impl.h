@@ -5,6 +5,7 @@
 // whole analysis is linear in the soup size, whatever the vertex valences.
 
 #include <cstddef>
+#include <span>
 #include <vector>
 
 #include "mesh/builder.h"
@@ -38,9 +39,14 @@ struct Scratch {
   std::vector<Index> vertices[4];
 };
 
+// The soup face holding corner c, kNoIndex for kNoIndex [O(log F)].
+Index face_of(const PolygonSoup& soup, Index c);
+
 struct Topology {
   const PolygonSoup* soup = nullptr;
   std::size_t n_vertices = 0;
+  std::size_t n_faces = 0;
+  bool is_triangles = false;  // the soup's face offsets were freed: face f is corners 3f..3f+2
   std::vector<char> vertex_used;       // per vertex: named by an in-range corner of some face
   std::vector<char> vertex_unchecked;  // per vertex: next to a rejected face or a bad edge
   std::vector<Index> succ;  // per corner: the next corner of its face; kNoIndex if rejected
@@ -50,10 +56,14 @@ struct Topology {
 
   Index origin(Index c) const { return soup->corners[c]; }
   Index target(Index c) const { return soup->corners[succ[c]]; }
+  Index face_begin(Index f) const { return is_triangles ? 3 * f : Index(soup->face_begin[f]); }
+  std::span<const Index> face(Index f) const {
+    return is_triangles ? std::span<const Index>(soup->corners.data() + 3 * f, 3) : soup->face(f);
+  }
+  Index face_of(Index c) const {
+    return is_triangles && c != kNoIndex ? c / 3 : build::face_of(*soup, c);
+  }
 };
-
-// The soup face holding corner c, kNoIndex for kNoIndex [O(log F)].
-Index face_of(const PolygonSoup& soup, Index c);
 
 // Throws InvalidInput (naming `caller`) when face_begin is not a valid partition of the
 // corners, or the soup is too large for 32-bit indices: a broken container, not a broken
@@ -61,8 +71,15 @@ Index face_of(const PolygonSoup& soup, Index c);
 void check_structure(const PolygonSoup& soup, const char* caller);
 
 // Runs every check (faces, edges, fans, positions) and fills the topology [O(V + C)].
+// `owned` is the soup when the caller gave it up: if all its faces are triangles, its face
+// offsets are freed after the structure check (8 bytes a face at the peak), and
+// restore_face_offsets gives them back.
 // \throw InvalidInput from check_structure.
-Topology analyse(const PolygonSoup& soup, const BuildOptions& options, const char* caller);
+Topology analyse(const PolygonSoup& soup, const BuildOptions& options, const char* caller,
+                 PolygonSoup* owned = nullptr);
+
+// Refills an owned triangle soup's face offsets that analyse freed.
+void restore_face_offsets(const Topology& topology, PolygonSoup& owned);
 
 // The listed problems, sorted by face then vertex, with their messages (at most `cap`).
 std::vector<BuildProblem> format_problems(const Topology& topology, std::size_t cap);

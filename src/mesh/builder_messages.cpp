@@ -74,7 +74,7 @@ std::map<EdgeKey, Sharing> find_sharing(const Topology& t, const std::vector<Raw
     if (t.succ[c] == kNoIndex) continue;
     const auto it = sharing.find(edge_key(t, c));
     if (it == sharing.end()) continue;
-    if (++it->second.count <= kListedFaces) it->second.faces.push_back(face_of(*t.soup, c));
+    if (++it->second.count <= kListedFaces) it->second.faces.push_back(t.face_of(c));
   }
   return sharing;
 }
@@ -112,12 +112,12 @@ std::string format_problem(const Topology& t, const RawProblem& p,
       break;
     case BuildProblemKind::InconsistentOrientation:
       out << "edge (" << t.origin(p.b) << ", " << t.target(p.b)
-          << ") runs in the same direction as in face " << face_of(*t.soup, p.a)
+          << ") runs in the same direction as in face " << t.face_of(p.a)
           << " (inconsistent orientation)";
       break;
     case BuildProblemKind::ComplexVertex:
       out << "vertex " << p.vertex << ": faces around it form " << p.a
-          << " separate fans (complex vertex), e.g. faces " << face_of(*t.soup, p.b) << " and "
+          << " separate fans (complex vertex), e.g. faces " << t.face_of(p.b) << " and "
           << p.face;
       break;
     case BuildProblemKind::NonFiniteCoordinate:
