@@ -4,16 +4,42 @@
 // of the time of reading and building such a mesh. Only advice: the kernel may ignore it.
 
 #include <cstddef>
+#include <memory>
+#include <new>
 #include <vector>
 
 namespace dgp::detail {
+
+// An allocator whose resize() leaves new elements of a trivial type unset: for the
+// builder's per-corner arrays, which are written in full before they are read (filling
+// them first cost a pass over tens of MB, and faulted their pages in early).
+template <class T>
+struct UnsetAllocator : std::allocator<T> {
+  template <class U>
+  struct rebind {
+    using other = UnsetAllocator<U>;
+  };
+  UnsetAllocator() = default;
+  template <class U>
+  UnsetAllocator(const UnsetAllocator<U>&) noexcept {}
+  template <class U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+template <class T>
+using UnsetArray = std::vector<T, UnsetAllocator<T>>;
 
 // madvise(MADV_HUGEPAGE) on the whole pages inside [data, data + bytes), for 4 MB or more.
 void advise_huge_pages(const void* data, std::size_t bytes);
 
 // reserve(n), with the advice for the new storage; no-op when the capacity is enough.
-template <class T>
-void reserve_huge(std::vector<T>& array, std::size_t n) {
+template <class T, class A>
+void reserve_huge(std::vector<T, A>& array, std::size_t n) {
   if (n <= array.capacity()) return;
   array.reserve(n);
   advise_huge_pages(array.data(), n * sizeof(T));
@@ -26,10 +52,10 @@ void release_pages(const void* data, std::size_t bytes);
 
 // Releases array[0, end) page by page as a loop consumes it: call with the loop's position;
 // it releases once a further 1 MB has been passed.
-template <class T>
+template <class T, class A = std::allocator<T>>
 class ConsumedFront {
  public:
-  explicit ConsumedFront(const std::vector<T>& array) : array_(array) {}
+  explicit ConsumedFront(const std::vector<T, A>& array) : array_(array) {}
   void passed(std::size_t end) {
     if ((end - released_) * sizeof(T) < (std::size_t(1) << 20)) return;
     release_pages(array_.data(), end * sizeof(T));  // from the front: no page left between
@@ -37,14 +63,14 @@ class ConsumedFront {
   }
 
  private:
-  const std::vector<T>& array_;
+  const std::vector<T, A>& array_;
   std::size_t released_ = 0;
 };
 
 // Frees the storage now (v = {} would only clear it, keeping the capacity).
-template <class T>
-void free_array(std::vector<T>& array) {
-  std::vector<T>().swap(array);
+template <class T, class A>
+void free_array(std::vector<T, A>& array) {
+  std::vector<T, A>().swap(array);
 }
 
 }  // namespace dgp::detail

@@ -31,7 +31,7 @@ std::size_t map_vertices(const Topology& t, IsolatedVertices mode, std::vector<I
 }
 
 // A corner opens a new edge unless its mate came first.
-Index count_edges(const std::vector<Index>& mate) {
+Index count_edges(const detail::UnsetArray<Index>& mate) {
   Index n_edges = 0;
   for (Index c = 0; c < mate.size(); ++c) n_edges += !is_corner(mate[c]) || mate[c] > c;
   return n_edges;
@@ -42,8 +42,9 @@ Index count_edges(const std::vector<Index>& mate) {
 // an edge gets 2e for the next edge e, its mate 2e+1 (mate[m] is already done). An
 // unpaired corner's 2e+1 is a boundary halfedge. An owned soup's corners are given back as
 // they are read.
-void number_halfedges(std::vector<Index>& mate, const std::vector<Index>& corners, bool is_owned,
-                      const std::vector<Index>& map, std::vector<HalfedgeRecord>& records) {
+void number_halfedges(detail::UnsetArray<Index>& mate, const std::vector<Index>& corners,
+                      bool is_owned, const std::vector<Index>& map,
+                      std::vector<HalfedgeRecord>& records) {
   detail::ConsumedFront<Index> read(corners);
   for (Index c = 0; c < mate.size(); ++c) {
     const Index m = mate[c], v = map.empty() ? corners[c] : map[corners[c]];
@@ -63,11 +64,11 @@ void number_halfedges(std::vector<Index>& mate, const std::vector<Index>& corner
 // An empty face_begin stands for n_faces triangles. The halfedge array is given back as it
 // is read.
 std::vector<Index> link_faces(const std::vector<std::size_t>& face_begin, std::size_t n_faces,
-                              const std::vector<Index>& halfedge,
+                              const detail::UnsetArray<Index>& halfedge,
                               std::vector<HalfedgeRecord>& records) {
   std::vector<Index> face_halfedge;
   detail::reserve_huge(face_halfedge, n_faces);
-  detail::ConsumedFront<Index> read(halfedge);
+  detail::ConsumedFront read(halfedge);
   const bool is_triangles = face_begin.empty();
   for (Index f = 0; f < n_faces; ++f) {
     const Index begin = is_triangles ? 3 * f : Index(face_begin[f]);
@@ -134,7 +135,7 @@ BuildResult emit(Topology& t, const BuildOptions& options, PolygonSoup* owned) {
   BuildResult result;
   result.dropped_isolated = map_vertices(t, options.isolated, result.vertex_map);
   const std::size_t n_kept = t.n_vertices - result.dropped_isolated;
-  std::vector<Index> halfedge = std::move(t.mate);
+  detail::UnsetArray<Index> halfedge = std::move(t.mate);
   const PolygonSoup& soup = *t.soup;
   const std::size_t n_faces = t.n_faces;
   t = Topology{};

@@ -67,6 +67,7 @@ void check_face(Topology& t, Index f, std::vector<Index>& stamp) {
   if (!is_ok) {
     for (Index v : face)
       if (v < t.n_vertices) t.vertex_unchecked[v] = 1;
+    for (Index k = 0; k < d; ++k) t.succ[begin + k] = t.mate[begin + k] = kNoIndex;
     return;
   }
   for (Index k = 0; k < d; ++k) t.succ[begin + k] = begin + (k + 1 == d ? 0 : k + 1);
@@ -123,7 +124,10 @@ void tally_bucket(Topology& t, std::span<const Index> bucket, Index lo, EdgeTall
 void pair_bucket(Topology& t, std::span<const Index> bucket, Index lo, const EdgeTally& e) {
   for (Index c : bucket) {
     const Index hi = other_end(t, c, lo), first = e.first[hi], second = e.second[hi];
-    if (second == kNoIndex) continue;
+    if (second == kNoIndex) {
+      t.mate[c] = kUnpaired;
+      continue;
+    }
     if (first != kCut && t.origin(first) != t.origin(second)) {
       t.mate[c] = c == first ? second : first;
       continue;
@@ -145,7 +149,7 @@ void group_edges(Topology& t) {
   for (Index c = 0; c < nc; ++c)
     if (t.succ[c] != kNoIndex) ++start[std::min(t.origin(c), t.target(c)) + 1];
   for (Index v = 0; v < nv; ++v) start[v + 1] += start[v];
-  std::vector<Index>& bucket = t.scratch.corners;
+  detail::UnsetArray<Index>& bucket = t.scratch.corners;
   detail::reserve_huge(bucket, start[nv]);
   bucket.resize(start[nv]);
   for (Index c = 0; c < nc; ++c)
@@ -165,7 +169,7 @@ void group_edges(Topology& t) {
 // Walks one fan around a vertex from its outgoing corner `start`, rotating to the corner
 // after the mate, until the fan closes or meets a boundary (or cut) edge. Marks the corners
 // and returns the smallest, whose face is the fan's first face.
-Index walk_fan(const Topology& t, Index start, std::vector<Index>& visited) {
+Index walk_fan(const Topology& t, Index start, detail::UnsetArray<Index>& visited) {
   Index smallest = kNoIndex;
   for (Index c = start; !visited[c];) {
     visited[c] = 1;
@@ -205,7 +209,7 @@ struct FanTally {
 void check_fans(Topology& t) {
   const Index nc = Index(t.succ.size());
   FanTally tally(t.scratch, t.n_vertices);
-  std::vector<Index>& visited = t.scratch.corners;
+  detail::UnsetArray<Index>& visited = t.scratch.corners;
   visited.assign(nc, 0);
   for (Index c = 0; c < nc; ++c)
     if (t.succ[c] != kNoIndex && !is_corner(t.mate[c]))
@@ -285,8 +289,8 @@ Topology analyse(const PolygonSoup& soup, const BuildOptions& options, const cha
   t.vertex_unchecked.assign(t.n_vertices, 0);
   detail::reserve_huge(t.succ, soup.corners.size());
   detail::reserve_huge(t.mate, soup.corners.size());
-  t.succ.assign(soup.corners.size(), kNoIndex);
-  t.mate.assign(soup.corners.size(), kUnpaired);
+  t.succ.resize(soup.corners.size());  // unset: check_face writes every face's corners
+  t.mate.resize(soup.corners.size());  // unset: check_face or pair_bucket writes each
   std::vector<Index> stamp;  // allocated by the first face of more than 8 corners
   for (Index f = 0; f < t.n_faces; ++f) check_face(t, f, stamp);
   group_edges(t);

@@ -8,6 +8,7 @@
 #include <span>
 #include <vector>
 
+#include "mesh/big_array.h"
 #include "mesh/builder.h"
 
 namespace dgp::build {
@@ -35,7 +36,7 @@ struct RawProblem {
 // an earlier one touched: corners holds the edge buckets, then the fan walk's marks, then
 // build_mesh's halfedge ids; vertices hold the edge and fan tallies, then boundary links.
 struct Scratch {
-  std::vector<Index> corners;
+  detail::UnsetArray<Index> corners;
   std::vector<Index> vertices[4];
 };
 
@@ -49,8 +50,9 @@ struct Topology {
   bool is_triangles = false;  // the soup's face offsets were freed: face f is corners 3f..3f+2
   std::vector<char> vertex_used;       // per vertex: named by an in-range corner of some face
   std::vector<char> vertex_unchecked;  // per vertex: next to a rejected face or a bad edge
-  std::vector<Index> succ;  // per corner: the next corner of its face; kNoIndex if rejected
-  std::vector<Index> mate;  // per corner: the corner traversing its edge backwards, or k*
+  // Per corner, allocated unset and written in full by the analysis.
+  detail::UnsetArray<Index> succ;  // the next corner of its face; kNoIndex if rejected
+  detail::UnsetArray<Index> mate;  // the corner traversing its edge backwards, or k*
   Scratch scratch;
   std::vector<RawProblem> problems;
 
