@@ -2,6 +2,7 @@ add_library(dgp_mesh
   mesh/mesh.cpp
   mesh/gc.cpp
   mesh/soup.cpp
+  mesh/big_array.cpp
   mesh/builder.cpp
   mesh/builder_checks.cpp
   mesh/builder_messages.cpp
@@ -11,6 +12,7 @@ add_library(dgp_mesh
   mesh/validate_fast.cpp
   mesh/describe.cpp
   mesh/io.cpp
+  mesh/io_fast.cpp
   mesh/obj.cpp
   mesh/off.cpp
   mesh/ply.cpp

@@ -13,7 +13,15 @@
 #include <cstring>
 #include <filesystem>
 #include <memory>
+#include <string_view>
+#include <utility>
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "mesh/big_array.h"
 #include "mesh/io_detail.h"
 
 namespace dgp {
@@ -42,29 +50,81 @@ void check_readable_path(const std::string& path) {
   if (!fs::is_regular_file(st)) throw IOError(path, "", "not a regular file");
 }
 
-// Reads in chunks until end of file, so memory follows the bytes actually there.
-std::string load_file(const std::string& path) {
-  FilePtr file(std::fopen(path.c_str(), "rb"));
-  if (!file) throw IOError(path, "", "cannot open file (" + errno_text(errno) + ")");
-  std::string bytes;
-  char chunk[1 << 16];
-  std::size_t got = 0;
-  while ((got = std::fread(chunk, 1, sizeof chunk, file.get())) > 0) bytes.append(chunk, got);
-  if (std::ferror(file.get())) {
-    throw IOError(path, "", "read error (" + errno_text(errno) + ")");
+// The whole file in one buffer of its size, filled by one read: mapped memory of its own
+// rather than the heap, so that freeing it gives the pages back at once (a freed heap block
+// of tens of MB would also raise malloc's mmap threshold and keep later arrays resident).
+class FileBytes {
+ public:
+  explicit FileBytes(const std::string& path) {
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) throw IOError(path, "", "cannot open file (" + errno_text(errno) + ")");
+    try {
+      read_all(fd, path);
+    } catch (...) {
+      ::close(fd);
+      release();
+      throw;
+    }
+    ::close(fd);
+    if (size_ == 0) {
+      release();
+      throw IOError(path, "", "file is empty");
+    }
   }
-  if (bytes.empty()) throw IOError(path, "", "file is empty");
-  return bytes;
-}
+  FileBytes(const FileBytes&) = delete;
+  FileBytes& operator=(const FileBytes&) = delete;
+  ~FileBytes() { release(); }
 
-void store_file(const std::string& path, const std::string& bytes) {
+  std::string_view view() const { return {data_, size_}; }
+
+ private:
+  // Reads up to the size fstat gives; a file that grows meanwhile gets a larger buffer.
+  void read_all(int fd, const std::string& path) {
+    struct stat st {};
+    if (::fstat(fd, &st) != 0) throw IOError(path, "", "cannot stat file (" + errno_text(errno) + ")");
+    std::size_t capacity = static_cast<std::size_t>(std::max<off_t>(st.st_size, 0)) + 1;
+    for (;;) {
+      reserve(capacity, path);
+      while (size_ < capacity_) {
+        const ssize_t got = ::read(fd, data_ + size_, capacity_ - size_);
+        if (got < 0 && errno == EINTR) continue;
+        if (got < 0) throw IOError(path, "", "read error (" + errno_text(errno) + ")");
+        if (got == 0) return;
+        size_ += static_cast<std::size_t>(got);
+      }
+      capacity = 2 * capacity_;
+    }
+  }
+  void reserve(std::size_t capacity, const std::string& path) {
+    void* fresh = ::mmap(nullptr, capacity, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (fresh == MAP_FAILED) throw IOError(path, "", "out of memory reading the file");
+    detail::advise_huge_pages(fresh, capacity);
+    if (size_ > 0) std::memcpy(fresh, data_, size_);
+    release();
+    data_ = static_cast<char*>(fresh);
+    capacity_ = capacity;
+  }
+  void release() {
+    if (data_ != nullptr) ::munmap(data_, capacity_);
+    data_ = nullptr;
+  }
+
+  char* data_ = nullptr;
+  std::size_t size_ = 0;
+  std::size_t capacity_ = 0;
+};
+
+// Opens the file, lets `write` fill it through a sink and closes it. \throw IOError.
+template <class Write>
+void store_file(const std::string& path, const Write& write) {
   FilePtr file(std::fopen(path.c_str(), "wb"));
   if (!file) throw IOError(path, "", "cannot open file for writing (" + errno_text(errno) + ")");
-  const bool is_written = std::fwrite(bytes.data(), 1, bytes.size(), file.get()) == bytes.size();
-  const int err = errno;
+  detail::OutSink sink(file.get());
+  write(sink);
+  sink.flush();
   const bool is_closed = std::fclose(file.release()) == 0;
-  if (!is_written || !is_closed) {
-    throw IOError(path, "", "write failed (" + errno_text(is_written ? errno : err) + ")");
+  if (!sink.ok() || !is_closed) {
+    throw IOError(path, "", "write failed (" + errno_text(sink.ok() ? errno : sink.error()) + ")");
   }
 }
 
@@ -98,15 +158,17 @@ void check_writable_soup(const PolygonSoup& soup) {
 }
 
 // The path is checked, then the extension, and only then is the file read.
-detail::SoupRead read_any(const std::string& path) {
+// `is_exact` skips the fast paths, for the line of each face.
+detail::SoupRead read_any(const std::string& path, bool is_exact = false) {
   check_readable_path(path);
   const MeshFormat format = format_from_path(path);
-  const std::string bytes = load_file(path);
+  const FileBytes file(path);
+  const std::string_view bytes = file.view();
   switch (format) {
-    case MeshFormat::Obj: return detail::read_obj(bytes, path);
-    case MeshFormat::Off: return detail::read_off(bytes, path);
+    case MeshFormat::Obj: return detail::read_obj(bytes, path, is_exact);
+    case MeshFormat::Off: return detail::read_off(bytes, path, is_exact);
     case MeshFormat::PlyAscii:
-    case MeshFormat::PlyBinary: return detail::read_ply(bytes, path);
+    case MeshFormat::PlyBinary: return detail::read_ply(bytes, path, is_exact);
   }
   throw IOError(path, "", "unknown mesh format");
 }
@@ -154,22 +216,23 @@ PolygonSoup read_soup(const std::string& path) { return read_any(path).soup; }
 void write_soup(const PolygonSoup& soup, const std::string& path, std::optional<MeshFormat> format) {
   const MeshFormat fmt = format ? *format : format_from_path(path);
   check_writable_soup(soup);
-  std::string bytes;
-  switch (fmt) {
-    case MeshFormat::Obj: bytes = detail::write_obj(soup); break;
-    case MeshFormat::Off: bytes = detail::write_off(soup); break;
-    case MeshFormat::PlyAscii: bytes = detail::write_ply(soup, false); break;
-    case MeshFormat::PlyBinary: bytes = detail::write_ply(soup, true); break;
-  }
-  store_file(path, bytes);
+  store_file(path, [&](detail::OutSink& sink) {
+    switch (fmt) {
+      case MeshFormat::Obj: return detail::write_obj(soup, sink);
+      case MeshFormat::Off: return detail::write_off(soup, sink);
+      case MeshFormat::PlyAscii: return detail::write_ply(soup, false, sink);
+      case MeshFormat::PlyBinary: return detail::write_ply(soup, true, sink);
+    }
+  });
 }
 
 BuildResult read_mesh(const std::string& path, const BuildOptions& options) {
-  const detail::SoupRead read = read_any(path);
+  detail::SoupRead read = read_any(path);
   try {
-    return build_mesh(read.soup, options);
+    return build_mesh(std::move(read.soup), options);
   } catch (const BuildError& error) {
-    throw to_io_error(path, error, read.face_lines);
+    // The fast paths keep no lines: read again, exactly, to point at the face's line.
+    throw to_io_error(path, error, read_any(path, true).face_lines);
   }
 }
 
@@ -180,6 +243,14 @@ void write_mesh(const Mesh& mesh, const std::string& path, std::optional<MeshFor
 // ---- shared text helpers ----
 
 namespace detail {
+
+void OutSink::flush() {
+  if (error_ == 0 && !buffer_.empty() &&
+      std::fwrite(buffer_.data(), 1, buffer_.size(), file_) != buffer_.size()) {
+    error_ = errno != 0 ? errno : EIO;
+  }
+  buffer_.clear();
+}
 
 bool LineCursor::next(std::string_view& line) {
   if (pos_ >= text_.size()) return false;

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <string>
 #include <span>
 #include <string_view>
@@ -23,15 +24,48 @@ struct SoupRead {
 };
 
 // Each reader parses a whole file already in memory; `file` is only used in messages.
+// It tries its fast path first (no face lines) unless `is_exact`, then the exact reader.
 // \throw IOError(file, where, what) on the first problem [O(size)].
-SoupRead read_obj(std::string_view text, const std::string& file);
-SoupRead read_off(std::string_view text, const std::string& file);
-SoupRead read_ply(std::string_view data, const std::string& file);
+SoupRead read_obj(std::string_view text, const std::string& file, bool is_exact = false);
+SoupRead read_off(std::string_view text, const std::string& file, bool is_exact = false);
+SoupRead read_ply(std::string_view data, const std::string& file, bool is_exact = false);
 
-// Each writer returns the file's bytes; the soup has been checked by write_soup [O(size)].
-std::string write_obj(const PolygonSoup& soup);
-std::string write_off(const PolygonSoup& soup);
-std::string write_ply(const PolygonSoup& soup, bool is_binary);
+// ---- fast paths (io_fast.cpp) ----
+// Each fills `soup` from a well-formed file and returns true, or leaves it empty and
+// returns false at the first thing it does not expect (the exact reader then reads the
+// file and names the problem). They allocate only what the counts bound by the size allow.
+
+// The OFF body after the counts line, which announced n_vertices and n_faces.
+bool fast_read_off_body(std::string_view body, std::uint64_t n_vertices, std::uint64_t n_faces,
+                        PolygonSoup& soup);
+// OBJ with "v", plain-index "f", "vt", "vn", comments and group/material names only.
+bool fast_read_obj(std::string_view text, PolygonSoup& soup);
+
+// Where a writer puts the file's bytes: it appends to text() and calls flush_if_full()
+// after each element, so the file goes out in chunks of about a megabyte instead of being
+// built whole in memory. A failed write is kept (ok(), error()) and later bytes dropped.
+class OutSink {
+ public:
+  explicit OutSink(std::FILE* file) : file_(file) { buffer_.reserve(kChunk + kChunk / 4); }
+  std::string& text() { return buffer_; }
+  void flush_if_full() {
+    if (buffer_.size() >= kChunk) flush();
+  }
+  void flush();
+  bool ok() const { return error_ == 0; }
+  int error() const { return error_; }
+
+ private:
+  static constexpr std::size_t kChunk = std::size_t(1) << 20;
+  std::FILE* file_;
+  std::string buffer_;
+  int error_ = 0;
+};
+
+// Each writer writes the whole file; the soup has been checked by write_soup [O(size)].
+void write_obj(const PolygonSoup& soup, OutSink& sink);
+void write_off(const PolygonSoup& soup, OutSink& sink);
+void write_ply(const PolygonSoup& soup, bool is_binary, OutSink& sink);
 
 // ---- PLY header (ply_header.cpp), used by the PLY body reader in ply.cpp ----
 
@@ -68,6 +102,9 @@ struct PlyHeader {
 // Parses and checks the header: known types, x/y/z and an index list present, and counts
 // the remaining bytes can hold. \throw IOError(file, "header", "line N: ...") [O(header)].
 PlyHeader parse_ply_header(std::string_view data, const std::string& file);
+
+// Binary little-endian PLY whose only list is the face element's index list.
+bool fast_read_ply_binary(const PlyHeader& header, std::string_view data, PolygonSoup& soup);
 
 std::size_t scalar_size(PlyScalar type);        // bytes in binary encoding
 const char* scalar_name(PlyScalar type);        // "uchar", "float", ...

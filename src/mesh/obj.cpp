@@ -6,6 +6,8 @@
 // 0.3000000000000001). So a strict pre-scan of our own checks every line first, keeps the
 // positions it parses with std::from_chars (exact), and records each face's line and corner
 // count (tinyobjloader stores counts in an unsigned char: a 300-gon comes back as a 44-gon).
+// This is the exact reader: common files are read by the fast path (io_fast.cpp), which
+// needs neither, and come here only when it gives up.
 
 #include <tiny_obj_loader.h>
 
@@ -217,8 +219,9 @@ void check_agreement(const ObjScan& scan, const ObjCorners& parsed, const std::s
 
 }  // namespace
 
-SoupRead read_obj(std::string_view text, const std::string& file) {
+SoupRead read_obj(std::string_view text, const std::string& file, bool is_exact) {
   text = skip_bom(text);
+  if (SoupRead fast; !is_exact && fast_read_obj(text, fast.soup)) return fast;
   ObjScan scan = ObjScanner(text, file).run();
   const ObjCorners parsed = parse_faces(text, file);
   check_agreement(scan, parsed, file);
@@ -244,12 +247,13 @@ SoupRead read_obj(std::string_view text, const std::string& file) {
   return out;
 }
 
-std::string write_obj(const PolygonSoup& soup) {
-  std::string out = "# written by DGP Lab\n";
-  out.reserve(soup.positions.size() * 40 + soup.corners.size() * 8 + out.size());
+void write_obj(const PolygonSoup& soup, OutSink& sink) {
+  std::string& out = sink.text();
+  out += "# written by DGP Lab\n";
   for (const glm::dvec3& p : soup.positions) {
     out += "v ";
     append_position_line(out, p);
+    sink.flush_if_full();
   }
   for (std::size_t f = 0; f < soup.n_faces(); ++f) {
     out += 'f';
@@ -258,8 +262,8 @@ std::string write_obj(const PolygonSoup& soup) {
       append_uint(out, std::uint64_t{v} + 1);
     }
     out += '\n';
+    sink.flush_if_full();
   }
-  return out;
 }
 
 }  // namespace dgp::detail

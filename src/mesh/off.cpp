@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 
+#include "mesh/big_array.h"
 #include "mesh/errors.h"
 #include "mesh/io_detail.h"
 
@@ -30,10 +31,16 @@ bool is_off_keyword(std::string_view k, bool& is_higher_dim) {
 
 class OffReader {
  public:
-  OffReader(std::string_view text, const std::string& file) : cursor_(text), file_(file) {}
+  OffReader(std::string_view text, const std::string& file)
+      : text_(text), cursor_(text), file_(file) {}
 
-  SoupRead run() {
+  SoupRead run(bool is_exact) {
     read_header();
+    const std::string_view body = text_.substr(text_.size() - cursor_.remaining());
+    if (!is_exact && fast_read_off_body(body, n_vertices_, n_faces_, out_.soup)) return std::move(out_);
+    // Only the exact reader keeps lines. (Reserving them for the fast path too and freeing
+    // them unused would raise malloc's mmap threshold and keep the builder's arrays resident.)
+    out_.face_lines.reserve(n_faces_);
     for (std::uint64_t v = 0; v < n_vertices_; ++v) read_vertex(v);
     for (std::uint64_t f = 0; f < n_faces_; ++f) read_face(f);
     if (next_content()) fail("unexpected content after the last face");
@@ -90,9 +97,8 @@ class OffReader {
            std::to_string(n_faces_) + " faces, more than the remaining " +
            std::to_string(cursor_.remaining()) + " bytes can hold (truncated file?)");
     }
-    out_.soup.positions.reserve(n_vertices_);
-    out_.soup.face_begin.reserve(n_faces_ + 1);
-    out_.face_lines.reserve(n_faces_);
+    reserve_huge(out_.soup.positions, n_vertices_);
+    reserve_huge(out_.soup.face_begin, n_faces_ + 1);
   }
 
   void read_vertex(std::uint64_t v) {
@@ -141,6 +147,7 @@ class OffReader {
     out_.face_lines.push_back(cursor_.line_number());
   }
 
+  std::string_view text_;
   LineCursor cursor_;
   const std::string& file_;
   std::vector<std::string_view> tokens_;
@@ -152,20 +159,25 @@ class OffReader {
 
 }  // namespace
 
-SoupRead read_off(std::string_view text, const std::string& file) {
-  return OffReader(skip_bom(text), file).run();
+SoupRead read_off(std::string_view text, const std::string& file, bool is_exact) {
+  return OffReader(skip_bom(text), file).run(is_exact);
 }
 
-std::string write_off(const PolygonSoup& soup) {
-  std::string out = "OFF\n";
-  out.reserve(soup.positions.size() * 40 + soup.corners.size() * 8 + 32);
+void write_off(const PolygonSoup& soup, OutSink& sink) {
+  std::string& out = sink.text();
+  out += "OFF\n";
   append_uint(out, soup.positions.size());
   out += ' ';
   append_uint(out, soup.n_faces());
   out += " 0\n";
-  for (const glm::dvec3& p : soup.positions) append_position_line(out, p);
-  for (std::size_t f = 0; f < soup.n_faces(); ++f) append_counted_face_line(out, soup.face(f));
-  return out;
+  for (const glm::dvec3& p : soup.positions) {
+    append_position_line(out, p);
+    sink.flush_if_full();
+  }
+  for (std::size_t f = 0; f < soup.n_faces(); ++f) {
+    append_counted_face_line(out, soup.face(f));
+    sink.flush_if_full();
+  }
 }
 
 }  // namespace dgp::detail
