@@ -4,29 +4,33 @@
 usage: io_bench.py BUILD_DIR DATA_DIR [RUNS]
 
 For each format (OFF, OBJ, binary PLY) of DATA_DIR/grid1M.*, it runs each pair of commands
-RUNS times (default 5) in turn, ours then OpenMesh's, under /usr/bin/time -f '%e %M', and
-prints the medians of wall time and peak resident memory, and the median of the per-run
-ratios (ours / OpenMesh). Exit status 1 when a command failed or a target was missed.
+RUNS times (default 5) in turn, ours then OpenMesh's, and prints the medians of wall time,
+CPU time (user + system) and peak resident memory, each from the process's own rusage, and
+the medians of the per-run ratios (ours / OpenMesh). The time target is checked on CPU time:
+on a machine shared with other jobs, wall time mostly measures the load. Exit status 1 when
+a command failed or a target was missed.
 """
 import os
 import statistics
 import subprocess
 import sys
 import tempfile
+import time
 
 TIME_RATIO_TARGET = 0.5  # dgp validate vs OpenMesh read + build
 MEMORY_RATIO_TARGET = 1.3
 
 
 def measure(command):
-    """(wall seconds, peak KiB) of one run; raises when the command fails."""
-    with tempfile.NamedTemporaryFile("r", suffix=".time") as out:
-        result = subprocess.run(["/usr/bin/time", "-f", "%e %M", "-o", out.name] + command,
-                                stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-        if result.returncode != 0:
-            raise RuntimeError(f"{' '.join(command)} failed: {result.stderr.strip()}")
-        wall, peak = out.read().split()[-2:]
-        return float(wall), int(peak)
+    """(wall seconds, CPU seconds, peak KiB) of one run; raises when the command fails."""
+    start = time.perf_counter()
+    child = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    stderr = child.stderr.read()
+    _, status, usage = os.wait4(child.pid, 0)
+    wall = time.perf_counter() - start
+    if os.waitstatus_to_exitcode(status) != 0:
+        raise RuntimeError(f"{' '.join(command)} failed: {stderr.decode().strip()}")
+    return wall, usage.ru_utime + usage.ru_stime, usage.ru_maxrss
 
 
 def paired(ours, theirs, runs):
@@ -36,9 +40,9 @@ def paired(ours, theirs, runs):
     rows = [(measure(ours), measure(theirs)) for _ in range(runs)]
     med = statistics.median
     return {
-        "ours": (med(a[0] for a, _ in rows), med(a[1] for a, _ in rows)),
-        "theirs": (med(b[0] for _, b in rows), med(b[1] for _, b in rows)),
-        "ratio": (med(a[0] / b[0] for a, b in rows), med(a[1] / b[1] for a, b in rows)),
+        "ours": [med(a[i] for a, _ in rows) for i in range(3)],
+        "theirs": [med(b[i] for _, b in rows) for i in range(3)],
+        "ratio": [med(a[i] / max(b[i], 1e-3) for a, b in rows) for i in range(3)],
     }
 
 
@@ -53,9 +57,9 @@ def main():
     print(f"{runs} runs of each command in turn after a warm-up; load average {load:.1f} "
           f"on {os.cpu_count()} CPUs")
     print()
-    print("| format | what | ours (s) | OpenMesh (s) | time ratio | ours (MB) | OpenMesh (MB) "
-          "| memory ratio |")
-    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
+    print("| format | what | ours wall (s) | OpenMesh wall (s) | wall ratio | ours CPU (s) "
+          "| OpenMesh CPU (s) | CPU ratio | ours (MB) | OpenMesh (MB) | memory ratio |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     status = 0
     with tempfile.TemporaryDirectory() as out_dir:
         for name, file in formats:
@@ -71,13 +75,16 @@ def main():
             for what, ours, theirs, is_target in cases:
                 r = paired(ours, theirs, runs)
                 mark = ""
-                if is_target and (r["ratio"][0] > TIME_RATIO_TARGET or
-                                  r["ratio"][1] > MEMORY_RATIO_TARGET):
+                if is_target and (r["ratio"][1] > TIME_RATIO_TARGET or
+                                  r["ratio"][2] > MEMORY_RATIO_TARGET):
                     mark = " (target missed)"
                     status = 1
                 print(f"| {name} | {what} | {r['ours'][0]:.3f} | {r['theirs'][0]:.3f} | "
-                      f"{r['ratio'][0]:.2f}x | {r['ours'][1] / 1024:.0f} | "
-                      f"{r['theirs'][1] / 1024:.0f} | {r['ratio'][1]:.2f}x{mark} |")
+                      f"{r['ratio'][0]:.2f}x | {r['ours'][1]:.3f} | {r['theirs'][1]:.3f} | "
+                      f"{r['ratio'][1]:.2f}x | {r['ours'][2] / 1024:.0f} | "
+                      f"{r['theirs'][2] / 1024:.0f} | {r['ratio'][2]:.2f}x{mark} |")
+    print()
+    print(f"load average {os.getloadavg()[0]:.1f} at the end")
     return status
 
 

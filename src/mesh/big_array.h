@@ -37,12 +37,30 @@ using UnsetArray = std::vector<T, UnsetAllocator<T>>;
 // madvise(MADV_HUGEPAGE) on the whole pages inside [data, data + bytes), for 4 MB or more.
 void advise_huge_pages(const void* data, std::size_t bytes);
 
+// Elements to reserve for n so that the block malloc maps for them ends on a 2 MB
+// boundary (n itself below 1 MB): the kernel then aligns the mapping to 2 MB, and every
+// page of it, the first and last included, can be a huge page.
+std::size_t huge_capacity_bytes(std::size_t bytes);
+
+// Bytes to map for a buffer of `bytes` so that the kernel aligns it to 2 MB: whole 2 MB
+// pages from 1 MB up.
+std::size_t huge_mapping_bytes(std::size_t bytes);
+
 // reserve(n), with the advice for the new storage; no-op when the capacity is enough.
 template <class T, class A>
 void reserve_huge(std::vector<T, A>& array, std::size_t n) {
   if (n <= array.capacity()) return;
-  array.reserve(n);
+  const std::size_t capacity = huge_capacity_bytes(n * sizeof(T)) / sizeof(T);
+  array.reserve(capacity);
   advise_huge_pages(array.data(), n * sizeof(T));
+}
+
+// assign(n, value) into storage reserved by reserve_huge.
+template <class T, class A>
+void assign_huge(std::vector<T, A>& array, std::size_t n, const T& value) {
+  array.clear();
+  reserve_huge(array, n);
+  array.assign(n, value);
 }
 
 // Gives back the whole pages inside [data, data + bytes) (madvise(MADV_DONTNEED)): for an

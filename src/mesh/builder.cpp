@@ -92,7 +92,8 @@ std::vector<Index> link_faces(const std::vector<std::size_t>& face_begin, std::s
 // halfedge x->y to the boundary halfedge leaving y (unique, as no vertex is complex).
 std::vector<Index> link_boundary(const std::vector<Index>& face_halfedge, std::size_t n_vertices,
                                  std::vector<HalfedgeRecord>& records) {
-  std::vector<Index> out(n_vertices, kNoIndex);
+  std::vector<Index> out;
+  detail::assign_huge(out, n_vertices, kNoIndex);
   for (const Index start : face_halfedge) {
     Index h = start;
     do {

@@ -85,9 +85,9 @@ Index other_end(const Topology& t, Index c, Index lo) {
 struct EdgeTally {
   EdgeTally(Scratch& s, std::size_t n)
       : owner(s.vertices[0]), first(s.vertices[1]), second(s.vertices[2]) {
-    owner.assign(n, kNoIndex);
-    first.resize(n);
-    second.resize(n);
+    detail::assign_huge(owner, n, kNoIndex);
+    detail::assign_huge(first, n, Index(0));
+    detail::assign_huge(second, n, Index(0));
   }
   std::vector<Index>& owner;
   std::vector<Index>& first;
@@ -145,7 +145,7 @@ void pair_bucket(Topology& t, std::span<const Index> bucket, Index lo, const Edg
 void group_edges(Topology& t) {
   const Index nv = Index(t.n_vertices), nc = Index(t.succ.size());
   std::vector<Index>& start = t.scratch.vertices[3];
-  start.assign(std::size_t(nv) + 1, 0);
+  detail::assign_huge(start, std::size_t(nv) + 1, Index(0));
   for (Index c = 0; c < nc; ++c)
     if (t.succ[c] != kNoIndex) ++start[std::min(t.origin(c), t.target(c)) + 1];
   for (Index v = 0; v < nv; ++v) start[v + 1] += start[v];
@@ -185,9 +185,9 @@ Index walk_fan(const Topology& t, Index start, detail::UnsetArray<Index>& visite
 struct FanTally {
   explicit FanTally(Scratch& s, std::size_t n)
       : fans(s.vertices[0]), first(s.vertices[1]), second(s.vertices[2]) {
-    fans.assign(n, 0);
-    first.assign(n, kNoIndex);
-    second.assign(n, kNoIndex);
+    detail::assign_huge(fans, n, Index(0));
+    detail::assign_huge(first, n, kNoIndex);
+    detail::assign_huge(second, n, kNoIndex);
   }
   void add(Index v, Index smallest) {
     ++fans[v];
@@ -285,8 +285,8 @@ Topology analyse(const PolygonSoup& soup, const BuildOptions& options, const cha
     detail::free_array(owned->face_begin);
     t.is_triangles = true;
   }
-  t.vertex_used.assign(t.n_vertices, 0);
-  t.vertex_unchecked.assign(t.n_vertices, 0);
+  detail::assign_huge(t.vertex_used, t.n_vertices, char(0));
+  detail::assign_huge(t.vertex_unchecked, t.n_vertices, char(0));
   detail::reserve_huge(t.succ, soup.corners.size());
   detail::reserve_huge(t.mate, soup.corners.size());
   t.succ.resize(soup.corners.size());  // unset: check_face writes every face's corners

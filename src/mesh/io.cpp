@@ -96,9 +96,11 @@ class FileBytes {
     }
   }
   void reserve(std::size_t capacity, const std::string& path) {
+    const std::size_t wanted = capacity;
+    capacity = detail::huge_mapping_bytes(capacity);
     void* fresh = ::mmap(nullptr, capacity, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
     if (fresh == MAP_FAILED) throw IOError(path, "", "out of memory reading the file");
-    detail::advise_huge_pages(fresh, capacity);
+    detail::advise_huge_pages(fresh, wanted);
     if (size_ > 0) std::memcpy(fresh, data_, size_);
     release();
     data_ = static_cast<char*>(fresh);
