@@ -2,6 +2,8 @@
 // Large arrays filled once (a million-face read): asking for 2 MB pages before the first
 // write costs one page fault per 2 MB instead of one per 4 KB. The faults were a quarter
 // of the time of reading and building such a mesh. Only advice: the kernel may ignore it.
+// A 2 MB page needs 2 MB of the mapping at a 2 MB boundary, so reserve_huge sizes malloc's
+// mapping to whole 2 MB pages (the kernel aligns those) and advises it from its first page.
 
 #include <cstddef>
 #include <memory>
@@ -34,19 +36,22 @@ struct UnsetAllocator : std::allocator<T> {
 template <class T>
 using UnsetArray = std::vector<T, UnsetAllocator<T>>;
 
-// madvise(MADV_HUGEPAGE) on the whole pages inside [data, data + bytes), for 4 MB or more.
+// madvise(MADV_HUGEPAGE) on the pages holding [data, data + bytes), for 1 MB or more, but
+// for a last partial 2 MB the array uses less than three quarters of (a huge page there
+// would be resident in full). The first 2 MB is collapsed into a huge page at once when
+// the mapping starts there (malloc's header write has already faulted it in small pages).
 void advise_huge_pages(const void* data, std::size_t bytes);
 
-// Elements to reserve for n so that the block malloc maps for them ends on a 2 MB
-// boundary (n itself below 1 MB): the kernel then aligns the mapping to 2 MB, and every
-// page of it, the first and last included, can be a huge page.
+// The capacity in bytes to ask malloc for, at least `bytes`: from 1 MB up, what makes its
+// mapping a whole number of 2 MB pages. Also fixes malloc's mmap threshold at 1 MB, so
+// that such blocks are mapped on their own rather than carved from the heap.
 std::size_t huge_capacity_bytes(std::size_t bytes);
 
-// Bytes to map for a buffer of `bytes` so that the kernel aligns it to 2 MB: whole 2 MB
-// pages from 1 MB up.
+// The bytes to mmap for a buffer of at least `bytes`: from 1 MB up, whole 2 MB pages.
 std::size_t huge_mapping_bytes(std::size_t bytes);
 
-// reserve(n), with the advice for the new storage; no-op when the capacity is enough.
+// reserve(n) (a little more, see huge_capacity_bytes), with the advice for the new
+// storage; no-op when the capacity is enough.
 template <class T, class A>
 void reserve_huge(std::vector<T, A>& array, std::size_t n) {
   if (n <= array.capacity()) return;

@@ -23,7 +23,7 @@ using build::Topology;
 // mesh is done (one array fewer at the peak).
 std::size_t map_vertices(const Topology& t, IsolatedVertices mode, std::vector<Index>& map) {
   if (mode == IsolatedVertices::Keep) return 0;
-  map.assign(t.n_vertices, kNoIndex);
+  detail::assign_huge(map, t.n_vertices, kNoIndex);
   Index kept = 0;
   for (Index v = 0; v < t.n_vertices; ++v)
     if (mode == IsolatedVertices::Keep || t.vertex_used[v]) map[v] = kept++;
@@ -157,6 +157,7 @@ BuildResult emit(Topology& t, const BuildOptions& options, PolygonSoup* owned) {
                             std::move(face_halfedge));
   if (owned != nullptr) *owned = PolygonSoup{};
   if (options.isolated == IsolatedVertices::Keep) {
+    detail::reserve_huge(result.vertex_map, n_kept);
     result.vertex_map.resize(n_kept);
     std::iota(result.vertex_map.begin(), result.vertex_map.end(), Index(0));
   }
