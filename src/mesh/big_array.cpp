@@ -1,5 +1,7 @@
 #include "mesh/big_array.h"
 
+#include <algorithm>
+#include <atomic>
 #include <cstdint>
 
 #include <malloc.h>
@@ -15,14 +17,9 @@ constexpr int kCollapse = 25;
 // glibc maps a block of n bytes as n + 24 rounded up to whole pages, 16 of them before it.
 constexpr std::size_t kMallocOverhead = 32;
 
-// malloc serves blocks below its mmap threshold from the heap, at no 2 MB alignment, and
-// raises the threshold (up to 32 MB) each time a mapped block is freed: a builder that
-// frees a soup array would get its later arrays from the heap. A fixed threshold keeps
-// every large array in a mapping of its own.
-void map_large_blocks() {
-  static const bool is_set = ::mallopt(M_MMAP_THRESHOLD, int(kHugePage / 2)) != 0;
-  (void)is_set;
-}
+// The largest block asked for inside a MappedLargeBlocks scope, and the scopes open.
+std::atomic<std::size_t> largest_block{0};
+std::atomic<int> open_scopes{0};
 }  // namespace
 
 std::size_t huge_mapping_bytes(std::size_t bytes) {
@@ -32,7 +29,9 @@ std::size_t huge_mapping_bytes(std::size_t bytes) {
 
 std::size_t huge_capacity_bytes(std::size_t bytes) {
   if (bytes < kHugePage / 2) return bytes;
-  map_large_blocks();
+  std::size_t seen = largest_block.load();
+  while (seen < bytes && !largest_block.compare_exchange_weak(seen, bytes)) {
+  }
   return (bytes + kMallocOverhead + kHugePage - 1) / kHugePage * kHugePage - kMallocOverhead;
 }
 
@@ -53,6 +52,20 @@ void advise_huge_pages(const void* data, std::size_t bytes) {
   // and would fault the rest in 4 KB at a time: make it one huge page now.
   if (begin % kHugePage == 0 && end - begin >= kHugePage)
     ::madvise(reinterpret_cast<void*>(begin), kHugePage, kCollapse);
+}
+
+MappedLargeBlocks::MappedLargeBlocks() {
+  if (open_scopes++ == 0) ::mallopt(M_MMAP_THRESHOLD, int(kHugePage / 2));
+}
+
+MappedLargeBlocks::~MappedLargeBlocks() {
+  if (--open_scopes != 0) return;
+  // Where glibc's dynamic threshold would be had these blocks been freed: between its
+  // default (128 KB) and its maximum (32 MB), with the trim threshold twice that.
+  constexpr std::size_t kDefault = std::size_t(128) << 10, kMax = std::size_t(32) << 20;
+  const std::size_t threshold = std::clamp(largest_block.exchange(0), kDefault, kMax);
+  ::mallopt(M_MMAP_THRESHOLD, int(threshold));
+  ::mallopt(M_TRIM_THRESHOLD, int(2 * threshold));
 }
 
 void release_pages(const void* data, std::size_t bytes) {

@@ -43,9 +43,22 @@ using UnsetArray = std::vector<T, UnsetAllocator<T>>;
 void advise_huge_pages(const void* data, std::size_t bytes);
 
 // The capacity in bytes to ask malloc for, at least `bytes`: from 1 MB up, what makes its
-// mapping a whole number of 2 MB pages. Also fixes malloc's mmap threshold at 1 MB, so
-// that such blocks are mapped on their own rather than carved from the heap.
+// mapping a whole number of 2 MB pages (inside a MappedLargeBlocks scope, malloc maps it).
 std::size_t huge_capacity_bytes(std::size_t bytes);
+
+// While one is alive, malloc maps every block of 1 MB or more on its own. Otherwise it
+// serves blocks below its mmap threshold from the heap, at no 2 MB alignment, and raises
+// the threshold (up to 32 MB) whenever a mapped block is freed, so a builder that frees a
+// soup array would get its later arrays from the heap, faulted in 4 KB pages. The last
+// scope to close leaves the threshold where glibc's own would be after freeing the largest
+// block asked for (a fixed 1 MB would map, and fault in, every later large temporary).
+class MappedLargeBlocks {
+ public:
+  MappedLargeBlocks();
+  ~MappedLargeBlocks();
+  MappedLargeBlocks(const MappedLargeBlocks&) = delete;
+  MappedLargeBlocks& operator=(const MappedLargeBlocks&) = delete;
+};
 
 // The bytes to mmap for a buffer of at least `bytes`: from 1 MB up, whole 2 MB pages.
 std::size_t huge_mapping_bytes(std::size_t bytes);

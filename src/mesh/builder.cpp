@@ -140,8 +140,8 @@ BuildResult emit(Topology& t, const BuildOptions& options, PolygonSoup* owned) {
   const PolygonSoup& soup = *t.soup;
   const std::size_t n_faces = t.n_faces;
   t = Topology{};
-  // The scratch's smaller arrays came from the heap, which keeps freed blocks resident (up
-  // to twice malloc's raised mmap threshold, 16 MB here) unless asked to give them back.
+  // The scratch's arrays below 1 MB came from the heap, which keeps freed blocks resident
+  // (up to malloc's trim threshold) unless asked to give them back.
   ::malloc_trim(0);
   const std::size_t n_halfedges = 2 * std::size_t(count_edges(halfedge));
   std::vector<HalfedgeRecord> records;
@@ -166,6 +166,7 @@ BuildResult emit(Topology& t, const BuildOptions& options, PolygonSoup* owned) {
 
 BuildResult analyse_and_emit(const PolygonSoup& soup, const BuildOptions& options,
                              PolygonSoup* owned) {
+  const detail::MappedLargeBlocks mapped;
   Topology t = build::analyse(soup, options, "build_mesh", owned);
   if (!t.problems.empty()) {
     if (owned != nullptr) build::restore_face_offsets(t, *owned);

@@ -164,6 +164,7 @@ void check_writable_soup(const PolygonSoup& soup) {
 detail::SoupRead read_any(const std::string& path, bool is_exact = false) {
   check_readable_path(path);
   const MeshFormat format = format_from_path(path);
+  const detail::MappedLargeBlocks mapped;  // before the file's buffer: it is freed first
   const FileBytes file(path);
   const std::string_view bytes = file.view();
   switch (format) {
