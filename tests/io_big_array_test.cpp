@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <stdexcept>
 #include <vector>
 
 #include "mesh/big_array.h"
@@ -38,6 +39,13 @@ TEST_CASE("huge capacities are never smaller than asked and end on a 2 MB page",
     CHECK(mapping - bytes < kHugePage);
     CHECK(mapping % kHugePage == 0);
   }
+}
+
+TEST_CASE("huge capacities leave sizes near the address space alone", "[io][big_array]") {
+  CHECK(detail::huge_capacity_bytes(SIZE_MAX - 1) == SIZE_MAX - 1);
+  CHECK(detail::huge_mapping_bytes(SIZE_MAX - 1) == SIZE_MAX - 1);
+  std::vector<std::uint64_t> array;
+  CHECK_THROWS_AS(detail::reserve_huge(array, array.max_size() + 1), std::length_error);
 }
 
 TEST_CASE("reserve_huge and assign_huge keep and set the elements", "[io][big_array]") {

@@ -23,12 +23,12 @@ std::atomic<int> open_scopes{0};
 }  // namespace
 
 std::size_t huge_mapping_bytes(std::size_t bytes) {
-  if (bytes < kHugePage / 2) return bytes;
+  if (bytes < kHugePage / 2 || bytes > SIZE_MAX / 2) return bytes;
   return (bytes + kHugePage - 1) / kHugePage * kHugePage;
 }
 
 std::size_t huge_capacity_bytes(std::size_t bytes) {
-  if (bytes < kHugePage / 2) return bytes;
+  if (bytes < kHugePage / 2 || bytes > SIZE_MAX / 2) return bytes;
   std::size_t seen = largest_block.load();
   while (seen < bytes && !largest_block.compare_exchange_weak(seen, bytes)) {
   }

@@ -68,6 +68,7 @@ std::size_t huge_mapping_bytes(std::size_t bytes);
 template <class T, class A>
 void reserve_huge(std::vector<T, A>& array, std::size_t n) {
   if (n <= array.capacity()) return;
+  if (n > array.max_size()) array.reserve(n);  // throws std::length_error
   const std::size_t capacity = huge_capacity_bytes(n * sizeof(T)) / sizeof(T);
   array.reserve(capacity);
   advise_huge_pages(array.data(), n * sizeof(T));
