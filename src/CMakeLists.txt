@@ -13,6 +13,7 @@ add_library(dgp_mesh
   mesh/describe.cpp
   mesh/io.cpp
   mesh/io_fast.cpp
+  mesh/io_write.cpp
   mesh/obj.cpp
   mesh/off.cpp
   mesh/ply.cpp

@@ -1,6 +1,6 @@
 // Format dispatch and the checks every format shares: the file itself (missing, directory,
-// permissions, empty), the soup handed to a writer, and turning a BuildError into an
-// IOError. The text-scanning helpers shared by the readers are at the end.
+// permissions, empty) and turning a BuildError into an IOError (what a writer is handed is
+// checked in io_write.cpp). The text-scanning helpers shared by the readers are at the end.
 
 #include "mesh/io.h"
 
@@ -130,33 +130,16 @@ void store_file(const std::string& path, const Write& write) {
   }
 }
 
-// A writer only gets soups whose file would read back: ranges, degrees, finite numbers.
-void check_writable_soup(const PolygonSoup& soup) {
-  const auto& fb = soup.face_begin;
-  if (fb.empty() || fb.front() != 0 || fb.back() != soup.corners.size() ||
-      !std::is_sorted(fb.begin(), fb.end())) {
-    throw InvalidInput("write_soup: face_begin is not a valid offset table");
-  }
-  for (std::size_t v = 0; v < soup.positions.size(); ++v) {
-    const glm::dvec3& p = soup.positions[v];
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
-      throw InvalidInput("write_soup: vertex " + std::to_string(v) + " has a non-finite coordinate");
+// The source has been checked, so a file is only opened for what can be written whole.
+void write_source(const detail::WriteSource& source, const std::string& path, MeshFormat format) {
+  store_file(path, [&](detail::OutSink& sink) {
+    switch (format) {
+      case MeshFormat::Obj: return detail::write_obj(source, sink);
+      case MeshFormat::Off: return detail::write_off(source, sink);
+      case MeshFormat::PlyAscii: return detail::write_ply(source, false, sink);
+      case MeshFormat::PlyBinary: return detail::write_ply(source, true, sink);
     }
-  }
-  for (std::size_t f = 0; f < soup.n_faces(); ++f) {
-    const auto face = soup.face(f);
-    if (face.size() < 3) {
-      throw InvalidInput("write_soup: face " + std::to_string(f) + " has " +
-                         std::to_string(face.size()) + " corners (at least 3 needed)");
-    }
-    for (Index i : face) {
-      if (i >= soup.positions.size()) {
-        throw InvalidInput("write_soup: face " + std::to_string(f) + " names vertex " +
-                           std::to_string(i) + " (the soup has " +
-                           std::to_string(soup.positions.size()) + ")");
-      }
-    }
-  }
+  });
 }
 
 // The path is checked, then the extension, and only then is the file read.
@@ -218,15 +201,7 @@ PolygonSoup read_soup(const std::string& path) { return read_any(path).soup; }
 
 void write_soup(const PolygonSoup& soup, const std::string& path, std::optional<MeshFormat> format) {
   const MeshFormat fmt = format ? *format : format_from_path(path);
-  check_writable_soup(soup);
-  store_file(path, [&](detail::OutSink& sink) {
-    switch (fmt) {
-      case MeshFormat::Obj: return detail::write_obj(soup, sink);
-      case MeshFormat::Off: return detail::write_off(soup, sink);
-      case MeshFormat::PlyAscii: return detail::write_ply(soup, false, sink);
-      case MeshFormat::PlyBinary: return detail::write_ply(soup, true, sink);
-    }
-  });
+  write_source(detail::WriteSource(soup), path, fmt);
 }
 
 BuildResult read_mesh(const std::string& path, const BuildOptions& options) {
@@ -240,7 +215,8 @@ BuildResult read_mesh(const std::string& path, const BuildOptions& options) {
 }
 
 void write_mesh(const Mesh& mesh, const std::string& path, std::optional<MeshFormat> format) {
-  write_soup(to_soup(mesh), path, format);
+  const MeshFormat fmt = format ? *format : format_from_path(path);
+  write_source(detail::WriteSource(mesh), path, fmt);
 }
 
 // ---- shared text helpers ----

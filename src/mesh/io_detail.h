@@ -12,6 +12,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "mesh/mesh.h"
 #include "mesh/soup.h"
 
 namespace dgp::detail {
@@ -62,10 +63,79 @@ class OutSink {
   int error_ = 0;
 };
 
-// Each writer writes the whole file; the soup has been checked by write_soup [O(size)].
-void write_obj(const PolygonSoup& soup, OutSink& sink);
-void write_off(const PolygonSoup& soup, OutSink& sink);
-void write_ply(const PolygonSoup& soup, bool is_binary, OutSink& sink);
+// What a writer writes, in file order: the positions, then each face as its position
+// indices. Either a soup as it is, or a mesh read in place with to_soup's numbering (live
+// vertices numbered densely in index order, each live face from its halfedge), so that
+// writing a mesh needs no copy of it.
+class WriteSource {
+ public:
+  // \throw InvalidInput for a soup whose file would not read back (an index out of range,
+  // a face of fewer than 3 corners, a non-finite position) [O(size)].
+  explicit WriteSource(const PolygonSoup& soup);
+  // \throw TopologyError for a broken face cycle, InvalidInput for a face of fewer than 3
+  // corners or a non-finite position [O(V + H)]. Nothing is written before these checks.
+  explicit WriteSource(const Mesh& mesh);
+
+  std::size_t n_vertices() const { return n_vertices_; }
+  std::size_t n_faces() const { return n_faces_; }
+  std::size_t max_degree() const { return max_degree_; }
+
+  // f(const glm::dvec3&) for each vertex in file order.
+  template <class F>
+  void for_each_position(F&& f) const;
+  // f(std::span<const Index>) for each face in file order; the span lives for the call.
+  template <class F>
+  void for_each_face(F&& f) const;
+
+ private:
+  Index file_index(Index v) const { return vertex_map_.empty() ? v : vertex_map_[v]; }
+
+  const PolygonSoup* soup_ = nullptr;
+  const Mesh* mesh_ = nullptr;
+  std::vector<Index> vertex_map_;  // mesh vertex -> file index; empty when none is erased
+  std::size_t n_vertices_ = 0;
+  std::size_t n_faces_ = 0;
+  std::size_t max_degree_ = 0;
+};
+
+template <class F>
+void WriteSource::for_each_position(F&& f) const {
+  if (soup_ != nullptr) {
+    for (const glm::dvec3& p : soup_->positions) f(p);
+    return;
+  }
+  const auto n = static_cast<Index>(mesh_->vertex_slots());
+  for (Index v = 0; v < n; ++v)
+    if (!mesh_->is_erased(ElementKind::Vertex, v)) f(mesh_->vertex_position(v));
+}
+
+template <class F>
+void WriteSource::for_each_face(F&& f) const {
+  if (soup_ != nullptr) {
+    for (std::size_t i = 0; i < soup_->n_faces(); ++i) f(soup_->face(i));
+    return;
+  }
+  std::vector<Index> corners;
+  corners.reserve(max_degree_);
+  const auto n = static_cast<Index>(mesh_->face_slots());
+  for (Index face = 0; face < n; ++face) {
+    if (mesh_->is_erased(ElementKind::Face, face)) continue;
+    corners.clear();
+    const Index start = mesh_->face_halfedge(face);
+    Index h = start;
+    do {  // the constructor checked that every cycle closes over live vertices
+      const HalfedgeRecord& record = mesh_->halfedge_record(h);
+      corners.push_back(file_index(record.vertex));
+      h = record.next;
+    } while (h != start);
+    f(std::span<const Index>(corners));
+  }
+}
+
+// Each writer writes the whole file from a checked source [O(size)].
+void write_obj(const WriteSource& source, OutSink& sink);
+void write_off(const WriteSource& source, OutSink& sink);
+void write_ply(const WriteSource& source, bool is_binary, OutSink& sink);
 
 // ---- PLY header (ply_header.cpp), used by the PLY body reader in ply.cpp ----
 

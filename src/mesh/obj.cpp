@@ -247,23 +247,23 @@ SoupRead read_obj(std::string_view text, const std::string& file, bool is_exact)
   return out;
 }
 
-void write_obj(const PolygonSoup& soup, OutSink& sink) {
+void write_obj(const WriteSource& source, OutSink& sink) {
   std::string& out = sink.text();
   out += "# written by DGP Lab\n";
-  for (const glm::dvec3& p : soup.positions) {
+  source.for_each_position([&](const glm::dvec3& p) {
     out += "v ";
     append_position_line(out, p);
     sink.flush_if_full();
-  }
-  for (std::size_t f = 0; f < soup.n_faces(); ++f) {
+  });
+  source.for_each_face([&](std::span<const Index> face) {
     out += 'f';
-    for (const Index v : soup.face(f)) {
+    for (const Index v : face) {
       out += ' ';
       append_uint(out, std::uint64_t{v} + 1);
     }
     out += '\n';
     sink.flush_if_full();
-  }
+  });
 }
 
 }  // namespace dgp::detail

@@ -163,21 +163,21 @@ SoupRead read_off(std::string_view text, const std::string& file, bool is_exact)
   return OffReader(skip_bom(text), file).run(is_exact);
 }
 
-void write_off(const PolygonSoup& soup, OutSink& sink) {
+void write_off(const WriteSource& source, OutSink& sink) {
   std::string& out = sink.text();
   out += "OFF\n";
-  append_uint(out, soup.positions.size());
+  append_uint(out, source.n_vertices());
   out += ' ';
-  append_uint(out, soup.n_faces());
+  append_uint(out, source.n_faces());
   out += " 0\n";
-  for (const glm::dvec3& p : soup.positions) {
+  source.for_each_position([&](const glm::dvec3& p) {
     append_position_line(out, p);
     sink.flush_if_full();
-  }
-  for (std::size_t f = 0; f < soup.n_faces(); ++f) {
-    append_counted_face_line(out, soup.face(f));
+  });
+  source.for_each_face([&](std::span<const Index> face) {
+    append_counted_face_line(out, face);
     sink.flush_if_full();
-  }
+  });
 }
 
 }  // namespace dgp::detail

@@ -232,15 +232,15 @@ void append_binary(std::string& out, const void* value, std::size_t size) {
   out.append(reinterpret_cast<const char*>(bytes), size);
 }
 
-std::string ply_header(const PolygonSoup& soup, bool is_binary, bool is_wide_count) {
+std::string ply_header(const WriteSource& source, bool is_binary, bool is_wide_count) {
   // int indices where they fit: every PLY reader knows them; Index is unsigned otherwise.
-  const std::string index_type = soup.positions.size() <= INT_MAX ? "int" : "uint";
+  const std::string index_type = source.n_vertices() <= INT_MAX ? "int" : "uint";
   std::string out = "ply\nformat ";
   out += is_binary ? "binary_little_endian" : "ascii";
   out += " 1.0\ncomment written by DGP Lab\nelement vertex ";
-  append_uint(out, soup.positions.size());
+  append_uint(out, source.n_vertices());
   out += "\nproperty double x\nproperty double y\nproperty double z\nelement face ";
-  append_uint(out, soup.n_faces());
+  append_uint(out, source.n_faces());
   out += is_wide_count ? "\nproperty list uint " : "\nproperty list uchar ";
   out += index_type + " vertex_indices\nend_header\n";
   return out;
@@ -260,22 +260,19 @@ SoupRead read_ply(std::string_view data, const std::string& file, bool is_exact)
   return PlyBody<BinarySource>(header, source, file).run();
 }
 
-void write_ply(const PolygonSoup& soup, bool is_binary, OutSink& sink) {
-  std::size_t max_degree = 0;
-  for (std::size_t f = 0; f < soup.n_faces(); ++f) max_degree = std::max(max_degree, soup.face(f).size());
-  const bool is_wide_count = max_degree > UCHAR_MAX;
+void write_ply(const WriteSource& source, bool is_binary, OutSink& sink) {
+  const bool is_wide_count = source.max_degree() > UCHAR_MAX;
   std::string& out = sink.text();
-  out += ply_header(soup, is_binary, is_wide_count);
-  for (const glm::dvec3& p : soup.positions) {
+  out += ply_header(source, is_binary, is_wide_count);
+  source.for_each_position([&](const glm::dvec3& p) {
     if (is_binary) {
       for (int axis = 0; axis < 3; ++axis) append_binary(out, &p[axis], sizeof(double));
     } else {
       append_position_line(out, p);
     }
     sink.flush_if_full();
-  }
-  for (std::size_t f = 0; f < soup.n_faces(); ++f) {
-    const auto face = soup.face(f);
+  });
+  source.for_each_face([&](std::span<const Index> face) {
     const auto degree = static_cast<std::uint32_t>(face.size());
     const auto narrow = static_cast<std::uint8_t>(degree);
     if (is_binary) {
@@ -286,7 +283,7 @@ void write_ply(const PolygonSoup& soup, bool is_binary, OutSink& sink) {
       append_counted_face_line(out, face);
     }
     sink.flush_if_full();
-  }
+  });
 }
 
 }  // namespace dgp::detail
