@@ -6,7 +6,8 @@ usage: io_bench.py BUILD_DIR DATA_DIR [RUNS]
 For each format (OFF, OBJ, binary PLY) of DATA_DIR/grid1M.*, it runs each pair of commands
 RUNS times (default 5) in turn, ours then OpenMesh's, and prints the medians of wall time,
 CPU time (user + system) and peak resident memory, each from the process's own rusage, and
-the medians of the per-run ratios (ours / OpenMesh). The time target is checked on CPU time:
+the medians of the per-run ratios (ours / OpenMesh). The targets are checked on the
+`dgp validate` and `dgp convert` rows, the time target on CPU time:
 on a machine shared with other jobs, wall time mostly measures the load. Exit status 1 when
 a command failed or a target was missed.
 """
@@ -17,7 +18,7 @@ import sys
 import tempfile
 import time
 
-TIME_RATIO_TARGET = 0.5  # dgp validate vs OpenMesh read + build
+TIME_RATIO_TARGET = 0.5  # dgp validate vs OpenMesh read + build, dgp convert vs read + write
 MEMORY_RATIO_TARGET = 1.3
 
 
@@ -70,7 +71,7 @@ def main():
                 ("`dgp validate`", [dgp, "validate", path], [openmesh, path], True),
                 ("`dgp convert` from PLY",
                  [dgp, "convert", os.path.join(data, "grid1M.ply"), out],
-                 [openmesh, os.path.join(data, "grid1M.ply"), out], False),
+                 [openmesh, os.path.join(data, "grid1M.ply"), out], True),
             ]
             for what, ours, theirs, is_target in cases:
                 r = paired(ours, theirs, runs)
