@@ -23,7 +23,7 @@ using build::Topology;
 // mesh is done (one array fewer at the peak).
 std::size_t map_vertices(const Topology& t, IsolatedVertices mode, std::vector<Index>& map) {
   if (mode == IsolatedVertices::Keep) return 0;
-  map.assign(t.n_vertices, kNoIndex);
+  detail::assign_huge(map, t.n_vertices, kNoIndex);
   Index kept = 0;
   for (Index v = 0; v < t.n_vertices; ++v)
     if (mode == IsolatedVertices::Keep || t.vertex_used[v]) map[v] = kept++;
@@ -92,7 +92,8 @@ std::vector<Index> link_faces(const std::vector<std::size_t>& face_begin, std::s
 // halfedge x->y to the boundary halfedge leaving y (unique, as no vertex is complex).
 std::vector<Index> link_boundary(const std::vector<Index>& face_halfedge, std::size_t n_vertices,
                                  std::vector<HalfedgeRecord>& records) {
-  std::vector<Index> out(n_vertices, kNoIndex);
+  std::vector<Index> out;
+  detail::assign_huge(out, n_vertices, kNoIndex);
   for (const Index start : face_halfedge) {
     Index h = start;
     do {
@@ -139,8 +140,8 @@ BuildResult emit(Topology& t, const BuildOptions& options, PolygonSoup* owned) {
   const PolygonSoup& soup = *t.soup;
   const std::size_t n_faces = t.n_faces;
   t = Topology{};
-  // The scratch's smaller arrays came from the heap, which keeps freed blocks resident (up
-  // to twice malloc's raised mmap threshold, 16 MB here) unless asked to give them back.
+  // The scratch's arrays below 1 MB came from the heap, which keeps freed blocks resident
+  // (up to malloc's trim threshold) unless asked to give them back.
   ::malloc_trim(0);
   const std::size_t n_halfedges = 2 * std::size_t(count_edges(halfedge));
   std::vector<HalfedgeRecord> records;
@@ -156,6 +157,7 @@ BuildResult emit(Topology& t, const BuildOptions& options, PolygonSoup* owned) {
                             std::move(face_halfedge));
   if (owned != nullptr) *owned = PolygonSoup{};
   if (options.isolated == IsolatedVertices::Keep) {
+    detail::reserve_huge(result.vertex_map, n_kept);
     result.vertex_map.resize(n_kept);
     std::iota(result.vertex_map.begin(), result.vertex_map.end(), Index(0));
   }
@@ -164,6 +166,7 @@ BuildResult emit(Topology& t, const BuildOptions& options, PolygonSoup* owned) {
 
 BuildResult analyse_and_emit(const PolygonSoup& soup, const BuildOptions& options,
                              PolygonSoup* owned) {
+  const detail::MappedLargeBlocks mapped;
   Topology t = build::analyse(soup, options, "build_mesh", owned);
   if (!t.problems.empty()) {
     if (owned != nullptr) build::restore_face_offsets(t, *owned);
