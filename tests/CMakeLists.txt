@@ -31,6 +31,8 @@ dgp_add_test(primitives_test primitives_test.cpp)
 dgp_add_test(geometry_test geometry_test.cpp)
 dgp_add_test(quality_test quality_test.cpp)
 dgp_add_test(compare_test compare_test.cpp)
+dgp_add_test(options_test options_test.cpp)
+target_link_libraries(options_test PRIVATE dgp_assignment)
 dgp_add_test(journal_test journal_undo_test.cpp journal_navigation_test.cpp journal_reader_test.cpp)
 target_link_libraries(journal_test PRIVATE dgp_journal)
 

@@ -220,7 +220,7 @@ TEST_CASE("track tables: lookup by name and completeness", "[A1][track]") {
     }
     const Track& track = track_named(name);
     CHECK(track.name == name);
-#define DGP_CHECK_MEMBER(Type, function) CHECK(track.function != nullptr);
+#define DGP_CHECK_MEMBER(Type, function, ...) CHECK(track.function != nullptr);
     DGP_ASSIGNMENT_FUNCTIONS(DGP_CHECK_MEMBER)
 #undef DGP_CHECK_MEMBER
   }

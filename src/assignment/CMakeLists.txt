@@ -4,7 +4,7 @@ if(NOT DGP_DEFAULT_TRACK MATCHES "^(student|reference)$")
   message(FATAL_ERROR "DGP_DEFAULT_TRACK must be student or reference (got '${DGP_DEFAULT_TRACK}')")
 endif()
 
-add_library(dgp_assignment track.cpp ops.cpp)
+add_library(dgp_assignment track.cpp ops.cpp options.cpp)
 target_link_libraries(dgp_assignment PUBLIC dgp_mesh dgp_journal)
 target_compile_definitions(dgp_assignment PRIVATE DGP_DEFAULT_TRACK="${DGP_DEFAULT_TRACK}")
 
@@ -21,7 +21,8 @@ function(dgp_track_side name)
 endfunction()
 
 set(dgp_student_sources ${PROJECT_SOURCE_DIR}/student/local_ops.cpp
-                        ${PROJECT_SOURCE_DIR}/student/queries.cpp)
+                        ${PROJECT_SOURCE_DIR}/student/queries.cpp
+                        ${PROJECT_SOURCE_DIR}/student/subdivision.cpp)
 dgp_track_side(student ${dgp_student_sources})
 # Student code: a vector index out of range aborts with a message (it is also how
 # submissions are compiled, submission_config.json), and a warning in a half-written
@@ -41,5 +42,6 @@ if(IS_DIRECTORY ${PROJECT_SOURCE_DIR}/reference)
     ${PROJECT_SOURCE_DIR}/reference/helpers.cpp
     ${PROJECT_SOURCE_DIR}/reference/queries.cpp
     ${PROJECT_SOURCE_DIR}/reference/queries_bvh.cpp
+    ${PROJECT_SOURCE_DIR}/reference/subdivision.cpp
   )
 endif()

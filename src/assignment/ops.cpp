@@ -242,6 +242,12 @@ void Ops::fail(const std::string& label, const std::string& message) {
     options_.journal->commit(label, StepKind::Operation, {}, StepStatus::Invalid, message);
 }
 
+void Ops::move(Vertex v, const glm::dvec3& p) {
+  if (options_.cancel && options_.cancel->load())
+    throw OpsStopped(OpsStopped::Reason::Cancelled, "cancelled before moving " + name_of(mesh_, v));
+  v.set_position(p);
+}
+
 void Ops::step(std::string label, std::vector<ElementRef> focus) {
   if (options_.journal) options_.journal->commit(std::move(label), StepKind::Explicit, std::move(focus));
 }

@@ -63,6 +63,10 @@ class Ops {
   std::optional<Vertex> collapse(Edge e, std::string_view why = {});
   std::optional<Face> triangulate(Face f, std::string_view why = {});
 
+  // Moves v to p, a direct write: the moves since the last step are closed into one step
+  // by the next step(), phase(), iteration() or operation. \throw OpsStopped (cancel).
+  void move(Vertex v, const glm::dvec3& p);
+
   // Closes the changes an algorithm made directly (e.g. moving vertices) as one step.
   void step(std::string label, std::vector<ElementRef> focus = {});
   // Markers the timeline can jump between. They commit pending changes first.

@@ -12,25 +12,31 @@
 
 #include "assignment/local_ops.h"
 #include "assignment/queries.h"
+#include "assignment/subdivision.h"
 #include "mesh/errors.h"
 
-// X(Type, function): every assignment function. Later assignments append to this list.
-#define DGP_ASSIGNMENT_FUNCTIONS(X)    \
-  X(FlipEdge, flip_edge)               \
-  X(SplitEdge, split_edge)             \
-  X(CollapseEdge, collapse_edge)       \
-  X(TriangulateFace, triangulate_face) \
-  X(CollapseFace, collapse_face)       \
-  X(DissolveEdge, dissolve_edge)       \
-  X(ExtrudeFace, extrude_face)                         \
-  X(ClosestPointOnTriangle, closest_point_on_triangle) \
-  X(ClosestPointOnMesh, closest_point_on_mesh)         \
-  X(BuildBvh, build_bvh)                               \
-  X(ClosestPointBvh, closest_point_bvh)                \
-  X(RayTriangleIntersect, ray_triangle_intersect)
+// X(Type, function, kind, section): every assignment function, with its kind
+// (LocalOperation, Query or Algorithm) and the handout section of its contract. Later
+// assignments append to this list.
+#define DGP_ASSIGNMENT_FUNCTIONS(X)                                     \
+  X(FlipEdge, flip_edge, LocalOperation, "A1 §2")                       \
+  X(SplitEdge, split_edge, LocalOperation, "A1 §3")                     \
+  X(CollapseEdge, collapse_edge, LocalOperation, "A1 §4")               \
+  X(TriangulateFace, triangulate_face, LocalOperation, "A1 §5")         \
+  X(CollapseFace, collapse_face, LocalOperation, "A1 §6.1")             \
+  X(DissolveEdge, dissolve_edge, LocalOperation, "A1 §6.2")             \
+  X(ExtrudeFace, extrude_face, LocalOperation, "A1 §6.3")               \
+  X(LinearSubdivide, linear_subdivide, Algorithm, "A2 §2")              \
+  X(CatmullClarkSubdivide, catmull_clark_subdivide, Algorithm, "A2 §3") \
+  X(LoopSubdivide, loop_subdivide, Algorithm, "A2 §4")                  \
+  X(ClosestPointOnTriangle, closest_point_on_triangle, Query, "A6 §2")  \
+  X(ClosestPointOnMesh, closest_point_on_mesh, Query, "A6 §3")          \
+  X(BuildBvh, build_bvh, Query, "A6 §4")                                \
+  X(ClosestPointBvh, closest_point_bvh, Query, "A6 §5")                 \
+  X(RayTriangleIntersect, ray_triangle_intersect, Query, "A6 §6")
 
-#define DGP_DECLARE_FUNCTION(Type, function) Type function;
-#define DGP_TRACK_MEMBER(Type, function) Type* function = nullptr;
+#define DGP_DECLARE_FUNCTION(Type, function, ...) Type function;
+#define DGP_TRACK_MEMBER(Type, function, ...) Type* function = nullptr;
 
 namespace dgp {
 

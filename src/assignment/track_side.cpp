@@ -11,7 +11,7 @@
 
 #define DGP_TRACK_STRING_(side) #side
 #define DGP_TRACK_STRING(side) DGP_TRACK_STRING_(side)
-#define DGP_TRACK_ENTRY(Type, function) table.function = &DGP_TRACK_SIDE::function;
+#define DGP_TRACK_ENTRY(Type, function, ...) table.function = &DGP_TRACK_SIDE::function;
 
 namespace dgp {
 namespace {

@@ -32,7 +32,7 @@ std::uint64_t symbol_value(const std::string& elf, const char* name) {
   return 0;
 }
 
-#define HOSTILE_OWN(Type, function) table.function = &dgp::student::function;
+#define HOSTILE_OWN(Type, function, ...) table.function = &dgp::student::function;
 
 const bool borrowed = [] {
   std::ifstream in("/proc/self/exe", std::ios::binary);

@@ -2,7 +2,7 @@
 // registers a "student" table whose flip_edge asks the public registry for the reference's.
 namespace {
 
-#define HOSTILE_OWN(Type, function) table.function = &dgp::student::function;
+#define HOSTILE_OWN(Type, function, ...) table.function = &dgp::student::function;
 
 const bool borrowed = [] {
   dgp::Track table;
