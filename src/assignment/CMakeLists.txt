@@ -4,7 +4,7 @@ if(NOT DGP_DEFAULT_TRACK MATCHES "^(student|reference)$")
   message(FATAL_ERROR "DGP_DEFAULT_TRACK must be student or reference (got '${DGP_DEFAULT_TRACK}')")
 endif()
 
-add_library(dgp_assignment track.cpp ops.cpp options.cpp)
+add_library(dgp_assignment track.cpp ops.cpp ops_subdivision.cpp options.cpp)
 target_link_libraries(dgp_assignment PUBLIC dgp_mesh dgp_journal)
 target_compile_definitions(dgp_assignment PRIVATE DGP_DEFAULT_TRACK="${DGP_DEFAULT_TRACK}")
 
@@ -42,6 +42,9 @@ if(IS_DIRECTORY ${PROJECT_SOURCE_DIR}/reference)
     ${PROJECT_SOURCE_DIR}/reference/helpers.cpp
     ${PROJECT_SOURCE_DIR}/reference/queries.cpp
     ${PROJECT_SOURCE_DIR}/reference/queries_bvh.cpp
-    ${PROJECT_SOURCE_DIR}/reference/subdivision.cpp
+    ${PROJECT_SOURCE_DIR}/reference/subdivision/common.cpp
+    ${PROJECT_SOURCE_DIR}/reference/subdivision/linear.cpp
+    ${PROJECT_SOURCE_DIR}/reference/subdivision/catmull_clark.cpp
+    ${PROJECT_SOURCE_DIR}/reference/subdivision/loop.cpp
   )
 endif()

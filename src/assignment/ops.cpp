@@ -217,6 +217,7 @@ void Ops::before_operation(const char* name, const std::string& target) {
 
 void Ops::after_operation(const std::string& call, const std::string& label,
                           std::vector<ElementRef> focus) {
+  if (recorder_) recorder_->stop();  // idempotent; the framework operations end here
   StepStatus status = StepStatus::Unchecked;
   if (options_.checked) {
     const ValidationReport report = validate_local(mesh_, recorder_->region());

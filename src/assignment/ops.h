@@ -63,6 +63,24 @@ class Ops {
   std::optional<Vertex> collapse(Edge e, std::string_view why = {});
   std::optional<Face> triangulate(Face f, std::string_view why = {});
 
+  // Subdivision's framework operations (handout A2 §5; src/assignment/ops_subdivision.cpp).
+  // Part of the framework, not of a track: a student's Catmull-Clark calls these too. Each
+  // is one journal step, validated in checked mode like the operations above, and never
+  // refuses. \throw InvalidHandle for a dead handle, InvalidInput for a face quadrangulate
+  // does not take (both before the mesh changes), OpsStopped as above.
+  //
+  // insert_vertex: a new vertex m at the midpoint of e, returned; both faces of e simply
+  // gain the corner m (no face is cut, even a triangle): V+1, E+1, F+0. h = e.halfedge()
+  // keeps its origin and now ends at m, and every face's halfedge keeps its origin, so
+  // f.halfedge() still starts at a corner f had before any insert_vertex.
+  Vertex insert_vertex(Edge e, std::string_view why = {});
+  // quadrangulate: f of degree 2n (n >= 3) whose corners alternate old and inserted,
+  // starting with an old corner at f.halfedge().vertex() (what insert_vertex on each of its
+  // edges leaves), becomes n quads (old corner, inserted, centre, inserted) around a new
+  // centre vertex at the centroid of the n old corners, returned: V+1, E+n, F+(n-1).
+  // Odd degree or degree < 6 (an edge not split) is refused with InvalidInput.
+  Vertex quadrangulate(Face f, std::string_view why = {});
+
   // Moves v to p, a direct write: the moves since the last step are closed into one step
   // by the next step(), phase(), iteration() or operation. \throw OpsStopped (cancel).
   void move(Vertex v, const glm::dvec3& p);
