@@ -48,3 +48,14 @@ add_executable(dgp_bench_io_openmesh io_openmesh.cpp)
 target_link_libraries(dgp_bench_io_openmesh PRIVATE OpenMeshCore)
 target_compile_options(dgp_bench_io_openmesh PRIVATE
                        $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+
+# Subdivision (A2 reference) as whole processes, one level of Loop and of Catmull-Clark
+# beside OpenMesh's LoopT and CatmullClarkT on the same model (bench/subdivision_run.sh).
+if(TARGET dgp_reference)
+  add_executable(dgp_bench_subdivision_ours subdivision_ours.cpp)
+  target_link_libraries(dgp_bench_subdivision_ours PRIVATE dgp_assignment dgp_reference)
+  add_executable(dgp_bench_subdivision_openmesh subdivision_openmesh.cpp)
+  target_link_libraries(dgp_bench_subdivision_openmesh PRIVATE OpenMeshCore)
+  target_compile_options(dgp_bench_subdivision_openmesh PRIVATE
+                         $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+endif()

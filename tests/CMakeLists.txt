@@ -88,4 +88,13 @@ if(TARGET dgp_crosscheck)
   target_link_libraries(crosscheck_test PRIVATE dgp_crosscheck dgp_reference Catch2::Catch2)
   target_compile_definitions(crosscheck_test PRIVATE DGP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   catch_discover_tests(crosscheck_test TEST_PREFIX "crosscheck_test: " PROPERTIES LABELS crosscheck)
+  add_executable(crosscheck_subdivision_test $<TARGET_OBJECTS:dgp_catch_main>
+                 crosscheck_subdivision_test.cpp)
+  dgp_use_catch_pch(crosscheck_subdivision_test)
+  target_link_libraries(crosscheck_subdivision_test PRIVATE dgp_crosscheck dgp_reference
+                        Catch2::Catch2)
+  target_compile_definitions(crosscheck_subdivision_test PRIVATE
+                             DGP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  catch_discover_tests(crosscheck_subdivision_test TEST_PREFIX "crosscheck_subdivision_test: "
+                       PROPERTIES LABELS crosscheck)
 endif()

@@ -3,6 +3,8 @@
 // a seeded random flip/split/collapse sequence compared with OpenMesh's TriMesh. A mesh
 // with polygons is checked on a copy triangulated by the reference's triangulate_face.
 // Exit 1 if any check disagrees, else 2 if any file could not be checked, else 0.
+// dgp crosscheck subdivision FILE... : the reference's Loop and Catmull-Clark against
+// OpenMesh's LoopT and CatmullClarkT (crosscheck/subdivision_check.h), same exit codes.
 
 #include <cstddef>
 #include <cstdint>
@@ -16,6 +18,7 @@
 
 #include "cli/commands.h"
 #include "crosscheck/crosscheck.h"
+#include "crosscheck/subdivision_check.h"
 
 namespace dgp::cli {
 namespace {
@@ -73,6 +76,81 @@ int run_local_ops(const CrosscheckArgs& args) {
   return worst;
 }
 
+struct SubdivisionArgs {
+  std::vector<std::string> files;
+  std::string scheme = "all";
+  std::string weights = "loop";
+  int levels = 1;
+};
+
+int check_scheme(const std::string& file, const Mesh& mesh, SubdivisionScheme scheme,
+                 const SubdivisionArgs& args) {
+  SubdivisionCheckOptions options;
+  options.scheme = scheme;
+  options.levels = args.levels;
+  options.loop_weights = args.weights == "warren" ? LoopWeights::warren : LoopWeights::loop;
+  const int levels = args.levels;
+  const SubdivisionCheckReport r = crosscheck_subdivision(mesh, options);
+  const bool is_loop = scheme == SubdivisionScheme::loop;
+  std::cout << file << ": "
+            << (is_loop ? "Loop (weights=" + args.weights + ") vs LoopT" : "Catmull-Clark vs CatmullClarkT")
+            << ", " << levels << (levels == 1 ? " level: " : " levels: ")
+            << (r.passed ? "agree" : "DISAGREE") << " (" << r.vertices << " vertices, " << r.edges
+            << " edges, " << r.faces << " faces; " << r.compared << " positions compared, max "
+            << r.max_deviation << " of the diagonal";
+  if (!is_loop) std::cout << "; " << r.excluded << " excluded by the " << kCatmullClarkBoundaryRule;
+  std::cout << ")\n";
+  if (!r.passed) std::cout << file << ": first disagreement: " << r.first_disagreement << '\n';
+  return r.passed ? kSuccess : kInvalid;
+}
+
+int check_subdivision_file(const std::string& file, const SubdivisionArgs& args) {
+  const Mesh mesh = load_mesh(file);
+  int worst = kSuccess;
+  if (args.scheme != "catmull-clark") {
+    if (args.scheme == "all" && !is_triangle_mesh(mesh))
+      std::cout << file << ": not a triangle mesh; Loop not checked\n";
+    else
+      worst = check_scheme(file, mesh, SubdivisionScheme::loop, args);
+  }
+  if (args.scheme != "loop" && worst == kSuccess)
+    worst = check_scheme(file, mesh, SubdivisionScheme::catmull_clark, args);
+  return worst;
+}
+
+int run_subdivision(const SubdivisionArgs& args) {
+  int worst = kSuccess;
+  for (const std::string& file : args.files) {
+    const int code = run_guarded(file, [&] { return check_subdivision_file(file, args); });
+    if (code == kInvalid || worst == kSuccess) worst = code == kSuccess ? worst : code;
+  }
+  return worst;
+}
+
+CLI::App* add_subdivision_command(CLI::App& parent, const std::shared_ptr<SubdivisionArgs>& args) {
+  CLI::App* sub = parent.add_subcommand(
+      "subdivision", "Subdivide each mesh with the reference's Loop (weights=loop) and "
+                     "Catmull-Clark and with OpenMesh's LoopT and CatmullClarkT, and compare.");
+  sub->add_option("FILE", args->files, "mesh files (.obj, .off or .ply)")->required();
+  sub->add_option("--scheme", args->scheme, "loop, catmull-clark or all (default all)")
+      ->check(CLI::IsMember({"loop", "catmull-clark", "all"}));
+  sub->add_option("--levels", args->levels, "levels compared, one at a time (default 1)")
+      ->check(CLI::Range(1, 6));
+  sub->add_option("--weights", args->weights,
+                  "the reference's Loop weights: loop (OpenMesh's, default) or warren (which "
+                  "must disagree at valences other than 3 and 6)")
+      ->check(CLI::IsMember({"loop", "warren"}));
+  sub->footer(
+      "Old vertices keep their index on both sides; each new vertex is matched by the old\n"
+      "edge or face it was born from. Counts, faces and positions (within 1e-9 of the\n"
+      "bounding-box diagonal) must agree. Excluded, where OpenMesh differs: the Catmull-Clark\n"
+      "boundary vertex rule (ours 1/8, 3/4, 1/8; OpenMesh 1/6, 2/3, 1/6). Loop on a mesh with\n"
+      "polygons is skipped with --scheme all and bad input with --scheme loop.\n"
+      "Exit status: 0 every check agrees, 1 a disagreement (printed) or a non-manifold file,\n"
+      "2 an unreadable file, input the reference refuses, or bad usage.");
+  return sub;
+}
+
 }  // namespace
 
 Command add_crosscheck_command(CLI::App& app) {
@@ -95,7 +173,11 @@ Command add_crosscheck_command(CLI::App& app) {
       "is checked on a copy triangulated by the reference's triangulate_face.\n"
       "Exit status: 0 every check agrees, 1 a disagreement (printed) or a non-manifold file,\n"
       "2 an unreadable file, a polygon the reference cannot triangulate, or bad usage.");
-  return {sub, [args] { return run_local_ops(*args); }};
+  auto subdivision_args = std::make_shared<SubdivisionArgs>();
+  CLI::App* subdivision = add_subdivision_command(*sub, subdivision_args);
+  return {sub, [args, subdivision, subdivision_args] {
+            return subdivision->parsed() ? run_subdivision(*subdivision_args) : run_local_ops(*args);
+          }};
 }
 
 }  // namespace dgp::cli

@@ -6,6 +6,7 @@ add_library(dgp_crosscheck
   face_sets.cpp
   rebuild.cpp
   local_ops_check.cpp
+  subdivision_check.cpp
 )
 target_include_directories(dgp_crosscheck PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(dgp_crosscheck PUBLIC dgp_assignment OpenMeshCore)

@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# One level of Loop and of Catmull-Clark on a real model, the reference beside OpenMesh 9's
+# LoopT and CatmullClarkT, as whole processes: builds build/bench (Release, as run.sh
+# does), extracts armadillo.off (52,000 faces) from Debian's libcgal-demo with
+# scenes/fetch-large.sh, makes its 208,000-face Loop refinement with OpenMesh (binary PLY)
+# in a temporary directory, and prints the medians of 5 runs (time and peak memory) of
+# each side (subdivision_bench.py). DGP_BENCH_RUNS sets the runs; DGP_BENCH_MODEL another
+# archive model. Exit status 1 when a run failed or the Loop target was missed.
+set -euo pipefail
+
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build="$root/build/bench"
+
+generator=()
+[ -f "$build/CMakeCache.txt" ] || generator=(-G Ninja)
+cmake -S "$root" -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release \
+  -DDGP_BUILD_BENCH=ON -DDGP_BUILD_TESTS=OFF -DDGP_CHECKED=OFF -DDGP_SANITIZE=OFF \
+  -DDGP_WERROR=ON >/dev/null
+cmake --build "$build" -j "$(nproc)" --target dgp_bench_subdivision_ours \
+  dgp_bench_subdivision_openmesh
+
+data=$(mktemp -d)
+trap 'rm -rf "$data"' EXIT
+model=${DGP_BENCH_MODEL:-armadillo}
+"$root/scenes/fetch-large.sh" "$data" "$model" >/dev/null
+"$build/bench/dgp_bench_subdivision_openmesh" make "$data/${model%.off}.off" "$data/input.ply"
+python3 "$root/bench/subdivision_bench.py" "$build" "$data/input.ply" "${DGP_BENCH_RUNS:-5}"
