@@ -32,8 +32,10 @@ def main():
     runs = int(sys.argv[3]) if len(sys.argv) > 3 else 5
     ours = os.path.join(build, "bench", "dgp_bench_subdivision_ours")
     openmesh = os.path.join(build, "bench", "dgp_bench_subdivision_openmesh")
+    tunables = os.environ.get("GLIBC_TUNABLES")
     print(f"{runs} runs of each in turn after a warm-up; load average "
-          f"{os.getloadavg()[0]:.1f} on {os.cpu_count()} CPUs; {os.path.basename(mesh)}")
+          f"{os.getloadavg()[0]:.1f} on {os.cpu_count()} CPUs"
+          + (f"; GLIBC_TUNABLES={tunables}" if tunables else ""))
     print()
     print("| scheme | side | faces | wall (s) | CPU (s) | CPU / OpenMesh | peak (MB) "
           "| peak / OpenMesh |")

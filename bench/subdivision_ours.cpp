@@ -50,18 +50,21 @@ int main(int argc, char** argv) {
     dgp::OpsOptions options;
     options.track = &dgp::reference_track();
     options.journal = journal ? &*journal : nullptr;
+    std::size_t operations = 0;
     {
       dgp::Ops ops(mesh, options);
       if (scheme == "loop")
         dgp::reference_track().loop_subdivide(ops, dgp::LoopOptions{});
       else
         dgp::reference_track().catmull_clark_subdivide(ops, dgp::CatmullClarkOptions{});
+      operations = ops.operations();
     }
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::cout << "{\"seconds\": " << seconds << ", \"cpu_seconds\": " << cpu_seconds() - cpu_start
               << ", \"baseline_kib\": " << baseline << ", \"peak_kib\": " << peak_kib()
-              << ", \"faces_in\": " << faces_in << ", \"faces_out\": " << mesh.n_faces() << "}\n";
+              << ", \"faces_in\": " << faces_in << ", \"faces_out\": " << mesh.n_faces()
+              << ", \"operations\": " << operations << "}\n";
   } catch (const std::exception& e) {
     std::cerr << "dgp_bench_subdivision_ours: " << e.what() << '\n';
     return 1;
