@@ -48,6 +48,29 @@ dgp_cli_script("convert round trip polygons" convert_roundtrip.cmake
 dgp_cli_script("convert keeps OUT on failure" convert_keeps_out.cmake
                -DBAD=${PROJECT_SOURCE_DIR}/${bad} -DWORK=${work}/keep)
 
+# --- dgp crosscheck subdivision: the reference's Loop and Catmull-Clark against OpenMesh --
+if(TARGET dgp_crosscheck)
+  set(open_mesh scenes/nefertiti.off)
+  set(polygons scenes/double-torus-example.off)
+  dgp_cli_test("crosscheck subdivision agrees" CODE 0
+               ARGS crosscheck subdivision ${open_mesh} --levels 2
+               STDOUT "^${open_mesh}: Loop \\(weights=loop\\) vs LoopT, 2 levels: agree [^\n]*\n${open_mesh}: Catmull-Clark vs CatmullClarkT, 2 levels: agree [^\n]*excluded by the Catmull-Clark boundary vertex")
+  dgp_cli_test("crosscheck subdivision skips Loop on polygons" CODE 0
+               ARGS crosscheck subdivision ${polygons}
+               STDOUT "Loop not checked\n[^\n]*Catmull-Clark vs CatmullClarkT, 1 level: agree")
+  dgp_cli_test("crosscheck subdivision Warren's weights disagree" CODE 1
+               ARGS crosscheck subdivision scenes/blobby.off --scheme loop --weights warren
+               STDOUT "DISAGREE.*first disagreement: level 1: v[0-9]+ \\(old interior vertex\\)"
+               STDERR_LINES 0)
+  dgp_cli_test("crosscheck subdivision Loop on polygons is bad input" CODE 2
+               ARGS crosscheck subdivision ${polygons} --scheme loop STDERR_LINES 1
+               STDERR "loop_subdivide takes triangle meshes only")
+  dgp_cli_test("crosscheck subdivision missing file" CODE 2
+               ARGS crosscheck subdivision no-such-file.off STDERR_LINES 1)
+  dgp_cli_test("crosscheck subdivision bad level" CODE 2
+               ARGS crosscheck subdivision ${open_mesh} --levels 0 STDERR_LINES 1)
+endif()
+
 # --- exit 1: invalid meshes, one line per problem --------------------------------------
 dgp_cli_test("validate non-manifold" CODE 1 ARGS validate ${bad}/nonmanifold.obj LISTING
              STDOUT "non-manifold edge" STDERR_LINES 0)
@@ -181,27 +204,4 @@ if(TARGET dgp_reference)
                ARGS apply flip ${nef} --edge 5 --track student -o ${work}/stub.off STDERR_LINES 1
                STDERR "^dgp: error: flip_edge is not implemented yet \\(handout A1 §2\\)\n$")
   dgp_cli_test("help apply" CODE 0 ARGS apply --help STDOUT "Usage: .*dgp apply")
-endif()
-
-# --- dgp crosscheck subdivision: the reference's Loop and Catmull-Clark against OpenMesh --
-if(TARGET dgp_crosscheck)
-  set(nef scenes/nefertiti.off)
-  set(polygons scenes/double-torus-example.off)
-  dgp_cli_test("crosscheck subdivision agrees" CODE 0
-               ARGS crosscheck subdivision ${nef} --levels 2
-               STDOUT "^${nef}: Loop \\(weights=loop\\) vs LoopT, 2 levels: agree [^\n]*\n${nef}: Catmull-Clark vs CatmullClarkT, 2 levels: agree [^\n]*excluded by the Catmull-Clark boundary vertex")
-  dgp_cli_test("crosscheck subdivision skips Loop on polygons" CODE 0
-               ARGS crosscheck subdivision ${polygons}
-               STDOUT "Loop not checked\n[^\n]*Catmull-Clark vs CatmullClarkT, 1 level: agree")
-  dgp_cli_test("crosscheck subdivision Warren's weights disagree" CODE 1
-               ARGS crosscheck subdivision scenes/blobby.off --scheme loop --weights warren
-               STDOUT "DISAGREE.*first disagreement: level 1: v[0-9]+ \\(old interior vertex\\)"
-               STDERR_LINES 0)
-  dgp_cli_test("crosscheck subdivision Loop on polygons is bad input" CODE 2
-               ARGS crosscheck subdivision ${polygons} --scheme loop STDERR_LINES 1
-               STDERR "loop_subdivide takes triangle meshes only")
-  dgp_cli_test("crosscheck subdivision missing file" CODE 2
-               ARGS crosscheck subdivision no-such-file.off STDERR_LINES 1)
-  dgp_cli_test("crosscheck subdivision bad level" CODE 2
-               ARGS crosscheck subdivision ${nef} --levels 0 STDERR_LINES 1)
 endif()
