@@ -56,46 +56,37 @@ void loop_level(Ops& ops, const LoopOptions& options) {
                4 * mesh.face_slots());
 
   ops.phase("split edges");
-  // For each new vertex (index old_vertices + k): the ends of the edge it split, and its
-  // target. A split adds exactly one vertex, so new vertices are numbered in split order.
-  struct Inserted {
-    Index a, b;
-    glm::dvec3 target;
-  };
-  std::vector<Inserted> inserted;
-  inserted.reserve(old_edges);
+  // A split adds exactly one vertex, so the new vertices are numbered in split order. The
+  // edges to flip are the cut edges from a new vertex to an old corner (not the two halves
+  // of the split edge); they are found around each new vertex as it is made, in the order
+  // they were created, which is also their index order. Splits never change their ends.
+  std::vector<Index> to_flip;
+  to_flip.reserve(mesh.face_slots());
+  Index next_vertex = old_vertices;
   for (Index i = 0; i < old_edges; ++i) {
     if (mesh.is_erased(ElementKind::Edge, i)) continue;
     const Edge e = mesh.edge(i);
-    const Index a = e.v0().index(), b = e.v1().index();
+    const Vertex a = e.v0(), b = e.v1();
     const auto m = ops.split(e);
-    if (!m || m->index() != old_vertices + inserted.size())
+    if (!m || m->index() != next_vertex++)
       throw Error("loop_subdivide: split_edge(" + to_string(e) +
                   (m ? ") did not append one vertex" : ") refused an edge of a triangle mesh"));
-    inserted.push_back({a, b, targets.edge[i]});
+    for (Halfedge h : m->outgoing())
+      if (const Vertex o = h.tip(); o.index() < old_vertices && o != a && o != b)
+        to_flip.push_back(h.edge().index());
   }
 
   ops.phase("flip new edges");
-  // Every edge from a new vertex to an old one that is not a half of the split edge. Flips
-  // add no edge and keep each edge's index, so one pass visits each edge once.
-  const Index all_edges = Index(mesh.edge_slots());
-  for (Index i = 0; i < all_edges; ++i) {
-    if (mesh.is_erased(ElementKind::Edge, i)) continue;
-    const Edge e = mesh.edge(i);
-    Index m = e.v0().index(), o = e.v1().index();
-    if ((m >= old_vertices) == (o >= old_vertices)) continue;  // old-old or new-new
-    if (m < old_vertices) std::swap(m, o);
-    const Inserted& split = inserted[m - old_vertices];
-    if (o == split.a || o == split.b) continue;
-    if (!ops.flip(e))
-      throw Error("loop_subdivide: flip_edge(" + to_string(e) + ") refused a new edge");
-  }
+  for (const Index i : to_flip)
+    if (!ops.flip(mesh.edge(i)))
+      throw Error("loop_subdivide: flip_edge(" + to_string(mesh.edge(i)) + ") refused a new edge");
 
   ops.phase("new positions");
   for (Index i = 0; i < old_vertices; ++i)
     if (!mesh.is_erased(ElementKind::Vertex, i)) ops.move(mesh.vertex(i), targets.vertex[i]);
-  for (std::size_t k = 0; k < inserted.size(); ++k)
-    ops.move(mesh.vertex(old_vertices + Index(k)), inserted[k].target);
+  Index new_vertex = old_vertices;  // the edges' points, in split order
+  for (Index i = 0; i < old_edges; ++i)
+    if (!mesh.is_erased(ElementKind::Edge, i)) ops.move(mesh.vertex(new_vertex++), targets.edge[i]);
   ops.step("new positions");
 }
 
