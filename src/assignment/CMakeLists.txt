@@ -4,7 +4,7 @@ if(NOT DGP_DEFAULT_TRACK MATCHES "^(student|reference)$")
   message(FATAL_ERROR "DGP_DEFAULT_TRACK must be student or reference (got '${DGP_DEFAULT_TRACK}')")
 endif()
 
-add_library(dgp_assignment track.cpp ops.cpp options.cpp)
+add_library(dgp_assignment track.cpp ops.cpp options.cpp functions.cpp)
 target_link_libraries(dgp_assignment PUBLIC dgp_mesh dgp_journal)
 target_compile_definitions(dgp_assignment PRIVATE DGP_DEFAULT_TRACK="${DGP_DEFAULT_TRACK}")
 

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <charconv>
 #include <exception>
+#include <type_traits>
 
+#include "assignment/functions.h"
 #include "mesh/validate.h"
 
 namespace dgp {
@@ -141,17 +143,68 @@ Ops::~Ops() {
   if (recorder_) mesh_.set_observer(recorder_->forward());
 }
 
-std::optional<Edge> Ops::flip(Edge e, std::string_view why) {
-  return run<Edge>("flip_edge", e, why, track_->flip_edge);
+// The name, result and element types come from the list (track.h) and the member's type.
+template <auto member, class Element>
+auto Ops::call(Element element, std::string_view why) {
+  using Result = typename decltype((track_->*member)(mesh_, element))::value_type;
+  return run<Result>(function_name<member>, element, why, track_->*member);
 }
-std::optional<Vertex> Ops::split(Edge e, std::string_view why) {
-  return run<Vertex>("split_edge", e, why, track_->split_edge);
-}
+
+std::optional<Edge> Ops::flip(Edge e, std::string_view why) { return call<&Track::flip_edge>(e, why); }
+std::optional<Vertex> Ops::split(Edge e, std::string_view why) { return call<&Track::split_edge>(e, why); }
 std::optional<Vertex> Ops::collapse(Edge e, std::string_view why) {
-  return run<Vertex>("collapse_edge", e, why, track_->collapse_edge);
+  return call<&Track::collapse_edge>(e, why);
 }
 std::optional<Face> Ops::triangulate(Face f, std::string_view why) {
-  return run<Face>("triangulate_face", f, why, track_->triangulate_face);
+  return call<&Track::triangulate_face>(f, why);
+}
+std::optional<Vertex> Ops::collapse_face(Face f, std::string_view why) {
+  return call<&Track::collapse_face>(f, why);
+}
+std::optional<Face> Ops::dissolve(Edge e, std::string_view why) {
+  return call<&Track::dissolve_edge>(e, why);
+}
+std::optional<Face> Ops::extrude(Face f, std::string_view why) {
+  return call<&Track::extrude_face>(f, why);
+}
+
+namespace {
+template <class Function>
+struct OperationElement {};  // a local operation is std::optional<R>(Mesh&, Element)
+template <class Result, class Element>
+struct OperationElement<std::optional<Result>(Mesh&, Element)> {
+  using type = Element;
+};
+}  // namespace
+
+// Runs `member` when it is the local operation named `function`; for the list's other
+// entries it compiles to nothing.
+template <auto member>
+void Ops::apply_if_named(std::string_view function, ElementRef target, std::string_view why,
+                         std::optional<ElementRef>& result) {
+  using Type = std::remove_pointer_t<std::remove_cvref_t<decltype(track_->*member)>>;
+  if constexpr (requires { typename OperationElement<Type>::type; }) {
+    using Element = typename OperationElement<Type>::type;
+    if (function != function_name<member>) return;
+    if (target.kind != Element::kind)
+      throw InvalidInput(std::string(function) + " takes " +
+                         (Element::kind == ElementKind::Edge ? "an " : "a ") +
+                         kind_name(Element::kind) + ", not " +
+                         element_name(target.kind, target.index));
+    if (const auto returned = call<member>(Element(&mesh_, target.index), why))
+      result = ElementRef{returned->kind, returned->index()};
+  }
+}
+
+std::optional<ElementRef> Ops::apply(std::string_view function, ElementRef target,
+                                     std::string_view why) {
+  if (assignment_function(function).kind != FunctionKind::LocalOperation)
+    throw InvalidInput(std::string(function) + " is not a local operation");
+  std::optional<ElementRef> result;
+#define DGP_OPS_APPLY_(Type, name, ...) apply_if_named<&Track::name>(function, target, why, result);
+  DGP_ASSIGNMENT_FUNCTIONS(DGP_OPS_APPLY_)
+#undef DGP_OPS_APPLY_
+  return result;
 }
 
 template <class Result, class Element, class Function>

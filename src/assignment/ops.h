@@ -62,6 +62,14 @@ class Ops {
   std::optional<Vertex> split(Edge e, std::string_view why = {});
   std::optional<Vertex> collapse(Edge e, std::string_view why = {});
   std::optional<Face> triangulate(Face f, std::string_view why = {});
+  std::optional<Vertex> collapse_face(Face f, std::string_view why = {});
+  std::optional<Face> dissolve(Edge e, std::string_view why = {});
+  std::optional<Face> extrude(Face f, std::string_view why = {});
+  // Any local operation of the list by its name ("split_edge"; functions.h) on the element
+  // `target`; returns the element it returned, nullopt for a refusal. \throw InvalidInput
+  // for a name that is not a local operation or a target of the wrong kind, else as above.
+  std::optional<ElementRef> apply(std::string_view function, ElementRef target,
+                                  std::string_view why = {});
 
   // Moves v to p, a direct write: the moves since the last step are closed into one step
   // by the next step(), phase(), iteration() or operation. \throw OpsStopped (cancel).
@@ -83,6 +91,11 @@ class Ops {
   template <class Result, class Element, class Function>
   std::optional<Result> run(const char* name, Element element, std::string_view why,
                             Function function);
+  template <auto member, class Element>
+  auto call(Element element, std::string_view why);  // run() on the track's `member`
+  template <auto member>
+  void apply_if_named(std::string_view function, ElementRef target, std::string_view why,
+                      std::optional<ElementRef>& result);
   void before_operation(const char* name, const std::string& target);
   void after_operation(const std::string& call, const std::string& label,
                        std::vector<ElementRef> focus);
