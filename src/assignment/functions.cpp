@@ -3,6 +3,7 @@
 // algorithm void(Ops&, const Options&) whose Options struct gives the schema.
 #include "assignment/functions.h"
 
+#include <algorithm>
 #include <optional>
 #include <type_traits>
 
@@ -86,6 +87,27 @@ const FunctionInfo& assignment_function(std::string_view name) {
     if (info.name == name) return info;
   throw InvalidInput("unknown assignment function '" + std::string(name) +
                      "' (known: " + all_names() + ")");
+}
+
+void check_settings(const FunctionInfo& info, std::span<const std::string> settings) {
+  if (!info.options) throw InvalidInput(std::string(info.name) + " takes no options");
+  const std::vector<OptionInfo> schema = info.options();
+  for (const std::string& setting : settings) {
+    const auto [key, value] = split_assignment(setting);
+    const auto option = std::find_if(schema.begin(), schema.end(),
+                                     [&](const OptionInfo& o) { return o.spec.name == key; });
+    if (option == schema.end()) {
+      std::string known;
+      for (const OptionInfo& o : schema) known += (known.empty() ? "" : ", ") + std::string(o.spec.name);
+      throw InvalidInput("unknown option '" + std::string(key) + "' (options: " + known + ")");
+    }
+    switch (option->spec.type) {
+      case OptionType::Int: options_detail::parse_int(option->spec, value); break;
+      case OptionType::Double: options_detail::parse_double(option->spec, value); break;
+      case OptionType::Bool: options_detail::parse_bool(option->spec, value); break;
+      case OptionType::Enum: options_detail::parse_choice(option->spec, value); break;
+    }
+  }
 }
 
 std::string_view short_name(const FunctionInfo& info) {

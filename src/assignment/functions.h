@@ -33,6 +33,11 @@ struct FunctionInfo {
   std::string_view part() const;  // the section up to its first space
 };
 
+// Throws what info.run() would throw for these settings, without running anything: an
+// unknown key (naming the known ones), a value of the wrong type, out of range or not one
+// of the choices. \throw InvalidInput; also for a function that is not an algorithm.
+void check_settings(const FunctionInfo& info, std::span<const std::string> settings);
+
 // Every assignment function, in list order [O(1)].
 std::span<const FunctionInfo> assignment_functions();
 // The function called `name`. \throw InvalidInput naming the known ones.

@@ -6,6 +6,7 @@ add_executable(dgp
   cmd_convert.cpp
   cmd_primitive.cpp
   cmd_apply.cpp
+  cmd_run.cpp
 )
 target_link_libraries(dgp PRIVATE dgp_mesh dgp_assignment dgp_student CLI11::CLI11
                       nlohmann_json::nlohmann_json)

@@ -11,7 +11,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "assignment/track.h"
+#include "assignment/functions.h"
+#include "assignment/ops.h"
 #include "cli/commands.h"
 #include "mesh/compare.h"
 #include "mesh/io.h"
@@ -32,27 +33,6 @@ struct ApplyArgs {
   bool has_face = false;
   bool checked = false;
 };
-
-// One row per OP: its name on the command line, the track function and its argument kind.
-struct OpInfo {
-  const char* name;
-  const char* function;
-  bool takes_face;
-};
-constexpr OpInfo kOps[] = {{"flip", "flip_edge", false},
-                           {"split", "split_edge", false},
-                           {"collapse", "collapse_edge", false},
-                           {"triangulate", "triangulate_face", true},
-                           {"collapse_face", "collapse_face", true},
-                           {"dissolve", "dissolve_edge", false},
-                           {"extrude", "extrude_face", true}};
-
-const OpInfo& op_info(const std::string& name) {
-  for (const OpInfo& info : kOps) {
-    if (name == info.name) return info;
-  }
-  throw InvalidInput("unknown operation '" + name + "'");  // CLI11 checked it already
-}
 
 Index checked_id(long long id, std::size_t slots, const char* option, const char* plural) {
   if (id < 0 || std::size_t(id) >= slots) {
@@ -77,42 +57,38 @@ Edge edge_between(const Mesh& mesh, long long a, long long b) {
 }
 
 // The element the operation runs on: an edge or a face index, checked against the mesh.
-Index target_index(const ApplyArgs& args, const OpInfo& info, const Mesh& mesh) {
-  if (info.takes_face) {
-    if (!args.has_face) throw InvalidInput(std::string(info.name) + " needs --face N");
+Index target_index(const ApplyArgs& args, const FunctionInfo& info, const Mesh& mesh) {
+  const std::string op(short_name(info));
+  if (info.element == "face") {
+    if (!args.has_face) throw InvalidInput(op + " needs --face N");
     return checked_id(args.face, mesh.face_slots(), "--face", "faces");
   }
   if (args.has_face) {
-    throw InvalidInput(std::string(info.name) +
+    throw InvalidInput(op +
                        " takes an edge (--edge N or --between A B), "
                        "not --face");
   }
   if (args.has_edge) return checked_id(args.edge, mesh.edge_slots(), "--edge", "edges");
   if (args.between.size() == 2) return edge_between(mesh, args.between[0], args.between[1]).index();
-  throw InvalidInput(std::string(info.name) + " needs --edge N or --between A B");
+  throw InvalidInput(op + " needs --edge N or --between A B");
 }
 
-// Runs the track's function; the returned element's name, or nullopt for a refusal.
-std::optional<std::string> run_op(const Track& track, const std::string& op, Mesh& mesh, Index i) {
-  auto name = [](const auto& result) -> std::optional<std::string> {
-    if (!result) return std::nullopt;
-    return to_string(*result);
-  };
-  if (op == "flip") return name(track.flip_edge(mesh, mesh.edge(i)));
-  if (op == "split") return name(track.split_edge(mesh, mesh.edge(i)));
-  if (op == "collapse") return name(track.collapse_edge(mesh, mesh.edge(i)));
-  if (op == "triangulate") return name(track.triangulate_face(mesh, mesh.face(i)));
-  if (op == "collapse_face") return name(track.collapse_face(mesh, mesh.face(i)));
-  if (op == "dissolve") return name(track.dissolve_edge(mesh, mesh.edge(i)));
-  return name(track.extrude_face(mesh, mesh.face(i)));
+// Runs the track's function through Ops (unchecked: --checked is judged here, on the whole
+// mesh); the returned element's name, or nullopt for a refusal.
+std::optional<std::string> run_op(const Track& track, const FunctionInfo& info, Mesh& mesh, Index i) {
+  Ops ops(mesh, {.track = &track});
+  const ElementKind kind = info.element == "face" ? ElementKind::Face : ElementKind::Edge;
+  const std::optional<ElementRef> result = ops.apply(info.name, {kind, i});
+  if (!result) return std::nullopt;
+  return element_name(result->kind, result->index);
 }
 
 // A reason the contract gives for refusing, when one is cheap to see; "" otherwise.
-std::string refusal_reason(const std::string& op, const Mesh& mesh, Index i) {
-  if (op == "flip" || op == "dissolve") {
+std::string refusal_reason(std::string_view op, const Mesh& mesh, Index i) {
+  if (op == "flip_edge" || op == "dissolve_edge") {
     const Edge e = mesh.edge(i);
     if (e.is_boundary()) return to_string(e) + " is a boundary edge";
-    if (op == "flip") {
+    if (op == "flip_edge") {
       const Vertex c = e.halfedge().next().tip();
       const Vertex d = e.halfedge().twin().next().tip();
       for (Vertex w : c.neighbors()) {
@@ -153,22 +129,22 @@ void write_result(const ApplyArgs& args, const Mesh& mesh) {
 
 int run_apply(const ApplyArgs& args) {
   format_from_path(args.out);  // an unknown output extension fails before any work
-  const OpInfo& info = op_info(args.op);
+  const FunctionInfo& info = local_operation(args.op);
   const Track& track = args.track.empty() ? default_track() : track_named(args.track);
   Mesh mesh = load_mesh(args.file);
   const Index i = target_index(args, info, mesh);
-  const std::string call = std::string(info.name) + " " +
-                           element_name(info.takes_face ? ElementKind::Face : ElementKind::Edge, i);
+  const std::string call = std::string(short_name(info)) + " " +
+                           element_name(info.element == "face" ? ElementKind::Face : ElementKind::Edge, i);
   const bool isolated = has_isolated_vertex(mesh);
   const std::optional<Mesh> before = args.checked ? std::optional<Mesh>(mesh) : std::nullopt;
   std::optional<std::string> result;
   try {
-    result = run_op(track, args.op, mesh, i);
+    result = run_op(track, info, mesh, i);
   } catch (const NotImplemented& error) {
     print_error(error.what());
     return kInvalid;
   } catch (const std::exception& error) {
-    print_error(args.file + ": " + info.function + " threw: " + error.what() + "; " + args.out +
+    print_error(args.file + ": " + std::string(info.name) + " threw: " + error.what() + "; " + args.out +
                 " was not written");
     return kInvalid;
   }
@@ -180,7 +156,7 @@ int run_apply(const ApplyArgs& args) {
                   args.out + " was not written");
       return kInvalid;
     }
-    std::string reason = track.name == "reference" ? refusal_reason(args.op, mesh, i) : "";
+    std::string reason = track.name == "reference" ? refusal_reason(info.name, mesh, i) : "";
     std::cout << call << ": refused (the operation returned nullopt; the mesh is unchanged)"
               << (reason.empty() ? "" : ": " + reason) << '\n';
     write_result(args, mesh);
@@ -190,7 +166,7 @@ int run_apply(const ApplyArgs& args) {
   options.allow_isolated_vertices = isolated;
   if (const ValidationReport report = validate(mesh, options); !report.ok()) {
     return report_broken(
-        args, std::string(info.function) + "(" + call.substr(call.find(' ') + 1) + ")", report);
+        args, std::string(info.name) + "(" + call.substr(call.find(' ') + 1) + ")", report);
   }
   write_result(args, mesh);
   std::cout << call << ": returned " << *result << " (" << count_summary(mesh) << ") -> "
@@ -203,11 +179,16 @@ int run_apply(const ApplyArgs& args) {
 Command add_apply_command(CLI::App& app) {
   auto args = std::make_shared<ApplyArgs>();
   CLI::App* sub = app.add_subcommand("apply", "Run one local operation (A1) on a mesh file.");
-  std::vector<std::string> names;
-  for (const OpInfo& info : kOps) names.push_back(info.name);
-  sub->add_option("OP", args->op,
-                  "flip, split, collapse, triangulate, collapse_face, dissolve "
-                  "or extrude")
+  std::vector<std::string> names;  // short names ("flip"), and full ones ("flip_edge")
+  std::string listed;
+  for (const FunctionInfo& info : assignment_functions()) {
+    if (info.kind != FunctionKind::LocalOperation) continue;
+    names.emplace_back(short_name(info));
+    if (info.name != short_name(info)) names.emplace_back(info.name);
+    listed += (listed.empty() ? "" : ", ") + std::string(short_name(info)) + " (" +
+              std::string(info.element) + ")";
+  }
+  sub->add_option("OP", args->op, "the operation: " + listed)
       ->required()
       ->check(CLI::IsMember(names));
   sub->add_option("FILE", args->file, "input mesh file (.obj, .off or .ply)")->required();

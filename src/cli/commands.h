@@ -11,6 +11,8 @@ Command add_validate_command(CLI::App& app);   // dgp validate FILE [--allow-iso
 Command add_convert_command(CLI::App& app);    // dgp convert IN OUT [--ascii]
 Command add_primitive_command(CLI::App& app);  // dgp primitive NAME ... -o OUT | --list
 Command add_apply_command(CLI::App& app);      // dgp apply OP FILE --edge N ... -o OUT
+Command add_run_command(CLI::App& app);        // dgp run NAME IN -o OUT [--set k=v ...]
+Command add_subdivide_command(CLI::App& app);  // dgp subdivide SCHEME IN -o OUT [--levels N]
 #ifdef DGP_HAVE_CROSSCHECK
 Command add_crosscheck_command(CLI::App& app);  // dgp crosscheck local-ops FILE... [--ops N]
 #endif

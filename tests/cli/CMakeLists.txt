@@ -117,7 +117,7 @@ dgp_cli_test("usage: convert without OUT" CODE 2 ARGS convert scenes/cow.off STD
 dgp_cli_test("usage: convert to unknown extension" CODE 2
              ARGS convert scenes/nefertiti.off ${work}/out.stl STDERR_LINES 1 STDERR "out[.]stl")
 dgp_cli_test("help" CODE 0 ARGS --help STDOUT "Usage: .*dgp.*Exit status")
-foreach(command info validate convert primitive)
+foreach(command info validate convert primitive run subdivide)
   dgp_cli_test("help ${command}" CODE 0 ARGS ${command} --help STDOUT "Usage: .*dgp ${command}")
 endforeach()
 
@@ -181,4 +181,50 @@ if(TARGET dgp_reference)
                ARGS apply flip ${nef} --edge 5 --track student -o ${work}/stub.off STDERR_LINES 1
                STDERR "^dgp: error: flip_edge is not implemented yet \\(handout A1 §2\\)\n$")
   dgp_cli_test("help apply" CODE 0 ARGS apply --help STDOUT "Usage: .*dgp apply")
+  dgp_cli_test("apply by the full name" CODE 0 ARGS apply split_edge ${nef} --edge 5
+               --track reference -o ${work}/split_full.off STDOUT "^split e5: returned v299")
+  dgp_cli_test("apply collapse_face refuses a boundary corner" CODE 1
+               ARGS apply collapse_face ${nef} --face 5 --track reference -o ${work}/cf.off
+               STDOUT "^collapse_face f5: refused .*: corner v[0-9]+ is on the boundary")
+  dgp_cli_test("help apply lists the operations" CODE 0 ARGS apply --help
+               STDOUT "flip \\(edge\\),.*triangulate \\(face\\),.*extrude \\(face\\)")
 endif()
+
+# --- run / subdivide: an algorithm of the table, its options from the schema -------------
+set(nef scenes/nefertiti.off)
+dgp_cli_test("help run lists every algorithm's options" CODE 0 ARGS run --help
+             STDOUT "Usage: .*dgp run.*linear_subdivide \\(handout A2 §2\\).*loop_subdivide.*
+ +weights=warren[|]loop +vertex weights[^
+]*\\(default warren\\)")
+dgp_cli_test("help run NAME lists its options" CODE 0 ARGS run loop_subdivide --help
+             STDOUT "Options of loop_subdivide.*levels=1[.][.]6 +how many times to subdivide \\(default 1\\).*fixed_boundary=true[|]false"
+             NOT_STDOUT "catmull_clark_subdivide \\(handout")
+dgp_cli_test("help run unknown NAME" CODE 0 ARGS run loopy --help
+             STDOUT "unknown algorithm 'loopy'.*Algorithms and their options")
+dgp_cli_test("help subdivide lists the schemes" CODE 0 ARGS subdivide --help
+             STDOUT "catmull-clark = catmull_clark_subdivide \\(handout A2 §3\\)")
+dgp_cli_test("run unknown algorithm" CODE 2 ARGS run loopy ${nef} -o ${work}/x.off
+             STDERR_LINES 1 STDERR "^dgp: error: unknown algorithm 'loopy'; algorithms: linear_subdivide, catmull_clark_subdivide, loop_subdivide
+$")
+dgp_cli_test("run a local operation" CODE 2 ARGS run split_edge ${nef} -o ${work}/x.off
+             STDERR_LINES 1 STDERR "split_edge is a local operation; use dgp apply")
+dgp_cli_test("run bad --set value" CODE 2
+             ARGS run loop_subdivide ${nef} -o ${work}/x.off --set weights=catmull STDERR_LINES 1
+             STDERR "^dgp: error: loop_subdivide: option weights=catmull: expected one of warren, loop
+$")
+dgp_cli_test("run unknown --set key" CODE 2
+             ARGS run linear_subdivide ${nef} -o ${work}/x.off --set weights=loop STDERR_LINES 1
+             STDERR "unknown option 'weights' \\(options: levels\\)")
+dgp_cli_test("run --set without =" CODE 2
+             ARGS run loop_subdivide ${nef} -o ${work}/x.off --set levels STDERR_LINES 1
+             STDERR "expected key=value")
+dgp_cli_test("subdivide --levels 0" CODE 2 ARGS subdivide loop ${nef} -o ${work}/x.off --levels 0
+             STDERR_LINES 1 STDERR "option levels=0: expected a whole number between 1 and 6")
+dgp_cli_test("subdivide unknown scheme" CODE 2 ARGS subdivide butterfly ${nef} -o ${work}/x.off
+             STDERR_LINES 1)
+dgp_cli_test("run on the student stubs" CODE 1
+             ARGS run catmull_clark_subdivide ${nef} --track student -o ${work}/stub.off
+             STDERR_LINES 1 STDERR "^dgp: error: catmull_clark_subdivide is not implemented yet \\(handout A2 §3\\)
+$")
+dgp_cli_script("run writes no OUT on failure" run_no_output.cmake -DWORK=${work}/run
+               "-DCASES=2|run|loop_subdivide|@WORK@/ico.off|-o|@OUT@|--set|levels=7^2|subdivide|loop|@WORK@/ico.off|-o|@OUT@|--levels|-1^2|run|nope|@WORK@/ico.off|-o|@OUT@^2|run|loop_subdivide|@WORK@/missing.off|-o|@OUT@^1|run|loop_subdivide|@WORK@/ico.off|-o|@OUT@|--track|student^1|subdivide|linear|@WORK@/cube.off|-o|@OUT@|--track|student^1|run|loop_subdivide|tests/data/bad/nonmanifold.obj|-o|@OUT@")
