@@ -59,3 +59,23 @@ TEST_CASE("bad option text is refused with the option named", "[options][bad-inp
   REQUIRE_THROWS_AS(split_assignment("levels"), InvalidInput);
   REQUIRE_THROWS_AS(split_assignment("=3"), InvalidInput);
 }
+
+TEST_CASE("canonical_value checks a value against its spec and normalises it", "[options]") {
+  const auto schema = options_schema<LoopOptions>();
+  CHECK(canonical_value(schema[0].spec, "4") == "4");
+  CHECK(canonical_value(schema[1].spec, "loop") == "loop");
+  CHECK(canonical_value(schema[2].spec, "on") == "true");
+  CHECK(canonical_value(schema[2].spec, "0") == "false");
+  CHECK_THROWS_WITH(canonical_value(schema[0].spec, "7"),
+                    "option levels=7: expected a whole number between 1 and 6");
+  CHECK_THROWS_AS(canonical_value(schema[1].spec, "butterfly"), InvalidInput);
+  CHECK_THROWS_AS(canonical_value(schema[2].spec, "maybe"), InvalidInput);
+}
+
+TEST_CASE("numbers in messages and defaults read as written", "[options]") {
+  using options_detail::format_double;
+  CHECK(format_double(1000000) == "1000000");
+  CHECK(format_double(-3) == "-3");
+  CHECK(format_double(0.1) == "0.1");
+  CHECK(format_double(1e300) == "1e+300");
+}

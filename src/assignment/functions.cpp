@@ -101,12 +101,7 @@ void check_settings(const FunctionInfo& info, std::span<const std::string> setti
       for (const OptionInfo& o : schema) known += (known.empty() ? "" : ", ") + std::string(o.spec.name);
       throw InvalidInput("unknown option '" + std::string(key) + "' (options: " + known + ")");
     }
-    switch (option->spec.type) {
-      case OptionType::Int: options_detail::parse_int(option->spec, value); break;
-      case OptionType::Double: options_detail::parse_double(option->spec, value); break;
-      case OptionType::Bool: options_detail::parse_bool(option->spec, value); break;
-      case OptionType::Enum: options_detail::parse_choice(option->spec, value); break;
-    }
+    canonical_value(option->spec, value);
   }
 }
 

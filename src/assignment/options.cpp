@@ -53,6 +53,9 @@ std::size_t parse_choice(const OptionSpec& spec, std::string_view text) {
 }
 
 std::string format_double(double value) {
+  // Whole numbers in full ("1000000", not to_chars' shortest "1e+06"): ranges read better.
+  if (value == std::trunc(value) && std::abs(value) < 1e15)
+    return std::to_string(static_cast<long long>(value));
   char text[32];
   const auto end = std::to_chars(text, text + sizeof text, value).ptr;
   return std::string(text, end);
@@ -61,6 +64,17 @@ std::string format_double(double value) {
 }  // namespace dgp::options_detail
 
 namespace dgp {
+
+std::string canonical_value(const OptionSpec& spec, std::string_view text) {
+  using namespace options_detail;
+  switch (spec.type) {
+    case OptionType::Int: return std::to_string(parse_int(spec, text));
+    case OptionType::Double: return format_double(parse_double(spec, text));
+    case OptionType::Bool: return parse_bool(spec, text) ? "true" : "false";
+    case OptionType::Enum: return std::string(spec.choices[parse_choice(spec, text)]);
+  }
+  return std::string(text);
+}
 
 std::pair<std::string_view, std::string_view> split_assignment(std::string_view assignment) {
   const std::size_t equals = assignment.find('=');

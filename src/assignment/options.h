@@ -156,6 +156,11 @@ std::string option_value(const T& options, std::string_view key) {
   return text;
 }
 
+// The value `text` of an option with this spec, checked and in its canonical text ("on"
+// becomes "true", "3.50" "3.5"), for code that holds a schema rather than the struct.
+// \throw InvalidInput as set_option().
+std::string canonical_value(const OptionSpec& spec, std::string_view text);
+
 // Splits "key=value". \throw InvalidInput when there is no '=' or no key.
 std::pair<std::string_view, std::string_view> split_assignment(std::string_view assignment);
 

@@ -8,7 +8,9 @@
 #include "mesh/errors.h"
 #include "mesh/geometry.h"
 #include "mesh/primitives.h"
+#include "assignment/functions.h"
 #include "viewer/core/algorithms.h"
+#include "viewer/core/session.h"
 #include "viewer/core/camera.h"
 #include "viewer/core/display.h"
 #include "viewer/core/scene.h"
@@ -146,11 +148,54 @@ TEST_CASE("scenes: parsed, with errors naming the file and key", "[viewer]") {
 TEST_CASE("algorithms: the table and its parameters", "[viewer]") {
   const Algorithm& a = algorithm_named("random_local_operations");
   Parameters p = a.parameters;
-  set_parameter(p, "count", "12.4");
-  CHECK(parameter(p, "count") == 12);
-  set_parameter(p, "count", "-5");
-  CHECK(parameter(p, "count") == 1);  // clamped to the range
+  CHECK(parameter(p, "count").value == "500");
+  set_parameter(p, "count", "12");
+  CHECK(parameter(p, "count").value == "12");
+  CHECK(settings_of(p).front() == "count=12");
+  // The schema's range and type hold: no silent clamping or rounding.
+  CHECK_THROWS_WITH(set_parameter(p, "count", "-5"), Catch::Contains("between 1 and 1000000"));
+  CHECK_THROWS_AS(set_parameter(p, "count", "12.4"), InvalidInput);
   CHECK_THROWS_AS(set_parameter(p, "count", "many"), InvalidInput);
-  CHECK_THROWS_AS(set_parameter(p, "speed", "1"), InvalidInput);
+  CHECK_THROWS_WITH(set_parameter(p, "speed", "1"), Catch::Contains("count, seed, per_iteration"));
+  CHECK(parameter(p, "count").value == "12");
   CHECK_THROWS_WITH(algorithm_named("remesh"), Catch::Contains("random_local_operations"));
+}
+
+TEST_CASE("algorithms: every algorithm of the assignment table, with its schema", "[viewer]") {
+  int found = 0;
+  for (const FunctionInfo& info : assignment_functions()) {
+    if (info.kind != FunctionKind::Algorithm) continue;
+    ++found;
+    const Algorithm& a = algorithm_named(info.name);
+    CHECK_FALSE(a.test_only);
+    CHECK_THAT(a.description, Catch::Contains(std::string(info.section)));
+    REQUIRE(a.parameters.size() == info.options().size());
+    for (std::size_t i = 0; i < a.parameters.size(); ++i) {
+      CHECK(a.parameters[i].name() == info.options()[i].spec.name);
+      CHECK(a.parameters[i].value == info.options()[i].default_value);
+    }
+  }
+  CHECK(found == 3);
+  Parameters loop = algorithm_named("loop_subdivide").parameters;
+  set_parameter(loop, "weights", "loop");
+  set_parameter(loop, "fixed_boundary", "on");
+  CHECK(settings_of(loop) ==
+        std::vector<std::string>{"levels=1", "weights=loop", "fixed_boundary=true"});
+  CHECK_THROWS_WITH(set_parameter(loop, "weights", "butterfly"),
+                    Catch::Contains("expected one of warren, loop"));
+}
+
+TEST_CASE("local operation keys: one letter each, from the short names", "[viewer]") {
+  std::string keys;
+  for (const FunctionInfo& op : assignment_functions()) {
+    if (op.kind != FunctionKind::LocalOperation) continue;
+    const char key = operation_key(op);
+    INFO(op.name);
+    REQUIRE(key != 0);
+    CHECK(keys.find(key) == std::string::npos);
+    CHECK(operation_of_key(key) == &op);
+    keys += key;
+  }
+  CHECK(keys == "fsctode");
+  CHECK(operation_of_key('z') == nullptr);
 }

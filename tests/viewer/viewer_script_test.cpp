@@ -105,3 +105,39 @@ TEST_CASE("scripts: failed checks and bad arguments", "[viewer]") {
         "2\ncancel\nexpect_status cancelled\n");
   }
 }
+
+TEST_CASE("scripts run the assignment's algorithms with their schema", "[viewer]") {
+  MockHost host;
+  SECTION("a bad option is refused before anything runs, naming it") {
+    CHECK_THROWS_WITH(run(host, "run loop_subdivide weights=butterfly\n"),
+                      Catch::Contains("t.txt:1") && Catch::Contains("weights=butterfly") &&
+                          Catch::Contains("warren, loop"));
+    CHECK_THROWS_WITH(run(host, "run catmull_clark_subdivide levels=0\n"),
+                      Catch::Contains("between 1 and 6"));
+    CHECK_THROWS_WITH(run(host, "run linear_subdivide weights=loop\n"),
+                      Catch::Contains("unknown parameter 'weights' (parameters: levels)"));
+    CHECK_FALSE(host.session().run());
+  }
+  SECTION("a stub ends the run with its handout section") {
+    run(host,
+        "primitive icosphere 1\nrun loop_subdivide levels=2 weights=loop track=student\nwait\n"
+        "expect_status threw\nexpect_message not implemented yet (handout A2 §4)\n");
+  }
+  SECTION("the algorithm's track and the local operations' track are separate") {
+    // The viewer's own algorithm on the student track calls the reference's operations.
+    run(host,
+        "run random_local_operations count=30 track=student ops_track=reference\nwait\n"
+        "expect_status finished\nexpect_steps_at_least 10\n");
+    CHECK(host.session().run()->request().ops_track == &reference_track());
+    CHECK_THROWS_WITH(
+        run(host, "run random_local_operations count=30 track=reference ops_track=student\nwait\n"
+                  "expect_status finished\n"),
+        Catch::Contains("threw"));
+    CHECK_THROWS_AS(run(host, "run random_local_operations ops_track=mine\n"), InvalidInput);
+  }
+  SECTION("op takes a local operation by its short or full name") {
+    run(host, "select e 5\nop split_edge track=reference\nexpect_message split e5: returned v\n");
+    CHECK_THROWS_WITH(run(host, "select e 5\nop loop_subdivide\n"),
+                      Catch::Contains("unknown local operation"));
+  }
+}

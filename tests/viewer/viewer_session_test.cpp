@@ -23,7 +23,7 @@ TEST_CASE("session edits: applied, undone, redone", "[viewer]") {
   const Mesh initial = icosphere(1);
   Session s{Mesh(initial)};
   s.select(ElementRef{ElementKind::Edge, 7});
-  REQUIRE(s.apply(LocalOp::Flip, reference_track()));
+  REQUIRE(s.apply(local_operation("flip"), reference_track()));
   CHECK(s.steps() == 1);
   CHECK(validate(s.mesh()).ok());
   CHECK_FALSE(same_records(s.mesh(), initial));
@@ -37,12 +37,12 @@ TEST_CASE("session edits: applied, undone, redone", "[viewer]") {
   }
   SECTION("a face operation takes the face of a selected halfedge") {
     s.select(ElementRef{ElementKind::Halfedge, 0});
-    CHECK(s.apply(LocalOp::Extrude, reference_track()));
+    CHECK(s.apply(local_operation("extrude"), reference_track()));
     CHECK(s.mesh().n_faces() == initial.n_faces() + 3);
   }
   SECTION("an edge operation on a vertex says what it needs") {
     s.select(ElementRef{ElementKind::Vertex, 0});
-    CHECK_FALSE(s.apply(LocalOp::Split, reference_track()));
+    CHECK_FALSE(s.apply(local_operation("split"), reference_track()));
     CHECK_THAT(s.message().text, Catch::Contains("needs an edge"));
   }
 }
@@ -52,13 +52,13 @@ TEST_CASE("session edits: a stub or a broken operation leaves the mesh as it was
   Session s{Mesh(initial)};
   s.select(ElementRef{ElementKind::Edge, 3});
   SECTION("the student's stub throws NotImplemented") {
-    CHECK_FALSE(s.apply(LocalOp::Flip, student_track()));
+    CHECK_FALSE(s.apply(local_operation("flip"), student_track()));
     CHECK_THAT(s.message().text, Catch::Contains("not implemented"));
     CHECK(s.message().level == MessageLevel::Error);
     CHECK(same_records(s.mesh(), initial));
   }
   SECTION("a flip that breaks the next-cycle is undone and its culprits shown") {
-    CHECK_FALSE(s.apply(LocalOp::Flip, test::broken_track()));
+    CHECK_FALSE(s.apply(local_operation("flip"), test::broken_track()));
     CHECK_THAT(s.message().text, Catch::Contains("broke") && Catch::Contains("undone"));
     CHECK(same_records(s.mesh(), initial));
     CHECK_FALSE(s.culprits().empty());
@@ -109,7 +109,7 @@ TEST_CASE("session runs: stepped while and after the worker runs", "[viewer]") {
     s.seek(2);
     const Mesh shown = s.mesh();
     s.select(ElementRef{ElementKind::Edge, 0});
-    s.apply(LocalOp::Split, reference_track());
+    s.apply(local_operation("split"), reference_track());
     CHECK(s.run() == nullptr);
     REQUIRE(s.undo());
     CHECK(same_records(s.mesh(), shown));

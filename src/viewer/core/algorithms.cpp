@@ -1,16 +1,29 @@
 #include "viewer/core/algorithms.h"
 
 #include <algorithm>
-#include <charconv>
 #include <chrono>
-#include <cmath>
 #include <random>
 #include <thread>
 
+#include "assignment/functions.h"
 #include "mesh/errors.h"
 
 namespace dgp::viewer {
 namespace {
+
+#define DGP_RANDOM_OPS_OPTIONS(X)                                    \
+  X(int, count, 500, 1, 1000000, "operations attempted")             \
+  X(int, seed, 1, 0, 1000000000, "random seed")                      \
+  X(int, per_iteration, 50, 1, 1000000, "operations per iteration marker")
+DGP_OPTIONS(RandomOpsOptions, DGP_RANDOM_OPS_OPTIONS)
+
+#define DGP_THROWS_AFTER_OPTIONS(X) X(int, count, 20, 0, 1000000, "flips")
+DGP_OPTIONS(ThrowsAfterOptions, DGP_THROWS_AFTER_OPTIONS)
+
+struct NoOptions {
+  template <class Self, class Visit>
+  static void for_each_option(Self&, Visit&&) {}
+};
 
 // A random live edge, or a null handle after many erased slots in a row.
 Edge random_edge(Mesh& mesh, std::mt19937_64& rng) {
@@ -24,14 +37,12 @@ Edge random_edge(Mesh& mesh, std::mt19937_64& rng) {
 }
 
 // Flips, splits and collapses random edges, an iteration marker every `per_iteration`
-// operations: a stand-in to step through until the assignment algorithms land.
-void random_local_operations(Ops& ops, const Parameters& p) {
-  const auto count = std::size_t(parameter(p, "count"));
-  const auto per_iteration = std::max<std::size_t>(1, std::size_t(parameter(p, "per_iteration")));
-  const auto seed = std::uint64_t(parameter(p, "seed"));
-  std::mt19937_64 rng(seed);
-  ops.phase("random local operations (seed " + std::to_string(seed) + ")");
-  for (std::size_t i = 0; i < count; ++i) {
+// operations: a demonstration of stepping that needs only A1.
+void random_local_operations(Ops& ops, const RandomOpsOptions& o) {
+  const auto per_iteration = std::size_t(o.per_iteration);
+  std::mt19937_64 rng(std::uint64_t(o.seed));
+  ops.phase("random local operations (seed " + std::to_string(o.seed) + ")");
+  for (std::size_t i = 0; i < std::size_t(o.count); ++i) {
     if (i % per_iteration == 0) ops.iteration(int(i / per_iteration) + 1);
     const Edge e = random_edge(ops.mesh(), rng);
     if (e.is_null()) break;
@@ -47,7 +58,7 @@ void random_local_operations(Ops& ops, const Parameters& p) {
 }
 
 // Test-only: never returns, but calls ops, so the cancel flag stops it.
-void never_ends(Ops& ops, const Parameters&) {
+void never_ends(Ops& ops, const NoOptions&) {
   std::mt19937_64 rng(1);
   ops.phase("never ends");
   for (;;) {
@@ -58,34 +69,43 @@ void never_ends(Ops& ops, const Parameters&) {
 }
 
 // Test-only: a student function that throws after some good operations.
-void throws_after(Ops& ops, const Parameters& p) {
+void throws_after(Ops& ops, const ThrowsAfterOptions& o) {
   std::mt19937_64 rng(7);
-  ops.phase("throws after " + std::to_string(int(parameter(p, "count"))) + " flips");
-  for (int i = 0; i < int(parameter(p, "count")); ++i) {
+  ops.phase("throws after " + std::to_string(o.count) + " flips");
+  for (int i = 0; i < o.count; ++i) {
     const Edge e = random_edge(ops.mesh(), rng);
     if (!e.is_null()) ops.flip(e, "before the throw");
   }
   throw InvalidInput("throws_after: the algorithm threw on purpose");
 }
 
+// One of the viewer's own algorithms: the same on every track, its options from a struct.
+template <class Options>
+Algorithm own(std::string name, std::string description, bool deterministic, bool test_only,
+              void (*function)(Ops&, const Options&)) {
+  return {std::move(name), std::move(description), parameters_of(options_schema<Options>()),
+          deterministic, test_only,
+          [function](const Track&, Ops& ops, std::span<const std::string> settings) {
+            function(ops, make_options<Options>(settings));
+          }};
+}
+
 std::vector<Algorithm> make_algorithms() {
   std::vector<Algorithm> list;
-  list.push_back({"random_local_operations",
-                  "Random flips (40%), splits (30%) and collapses (30%) of random edges.",
-                  {{"count", 500, 1, 1e6, true, "operations attempted"},
-                   {"seed", 1, 0, 1e9, true, "random seed"},
-                   {"per_iteration", 50, 1, 1e6, true, "operations per iteration marker"}},
-                  true,
-                  false,
-                  random_local_operations});
-  list.push_back(
-      {"never_ends", "Test: flips forever until cancelled.", {}, false, true, never_ends});
-  list.push_back({"throws_after",
-                  "Test: flips, then throws.",
-                  {{"count", 20, 0, 1e6, true, "flips"}},
-                  true,
-                  true,
-                  throws_after});
+  list.push_back(own("random_local_operations",
+                     "Random flips (40%), splits (30%) and collapses (30%) of random edges.",
+                     true, false, &random_local_operations));
+  for (const FunctionInfo& info : assignment_functions()) {
+    if (info.kind != FunctionKind::Algorithm) continue;
+    list.push_back({std::string(info.name),
+                    "Handout " + std::string(info.section) + ".",
+                    parameters_of(info.options()), true, false,
+                    [&info](const Track& track, Ops& ops, std::span<const std::string> settings) {
+                      info.run(track, ops, settings);
+                    }});
+  }
+  list.push_back(own("never_ends", "Test: flips forever until cancelled.", false, true, &never_ends));
+  list.push_back(own("throws_after", "Test: flips, then throws.", true, true, &throws_after));
   return list;
 }
 
@@ -105,27 +125,34 @@ const Algorithm& algorithm_named(std::string_view name) {
   throw InvalidInput("unknown algorithm '" + std::string(name) + "' (known: " + known + ")");
 }
 
-double parameter(const Parameters& parameters, std::string_view name) {
-  for (const Parameter& p : parameters) {
-    if (p.name == name) return p.value;
-  }
+Parameters parameters_of(const std::vector<OptionInfo>& schema) {
+  Parameters parameters;
+  for (const OptionInfo& option : schema) parameters.push_back({option, option.default_value});
+  return parameters;
+}
+
+std::vector<std::string> settings_of(const Parameters& parameters) {
+  std::vector<std::string> settings;
+  for (const Parameter& p : parameters) settings.push_back(std::string(p.name()) + "=" + p.value);
+  return settings;
+}
+
+const Parameter& parameter(const Parameters& parameters, std::string_view name) {
+  for (const Parameter& p : parameters)
+    if (p.name() == name) return p;
   throw InvalidInput("unknown parameter '" + std::string(name) + "'");
 }
 
 void set_parameter(Parameters& parameters, std::string_view name, std::string_view value) {
   for (Parameter& p : parameters) {
-    if (p.name != name) continue;
-    double x = 0;
-    const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), x);
-    if (error != std::errc() || end != value.data() + value.size() || !std::isfinite(x)) {
-      throw InvalidInput("parameter " + std::string(name) + ": '" + std::string(value) +
-                         "' is not a number");
-    }
-    x = std::clamp(x, p.min, p.max);
-    p.value = p.integer ? std::round(x) : x;
+    if (p.name() != name) continue;
+    p.value = canonical_value(p.option.spec, value);
     return;
   }
-  throw InvalidInput("unknown parameter '" + std::string(name) + "'");
+  std::string known;
+  for (const Parameter& p : parameters) known += (known.empty() ? "" : ", ") + std::string(p.name());
+  throw InvalidInput("unknown parameter '" + std::string(name) + "' (parameters: " +
+                     (known.empty() ? "none" : known) + ")");
 }
 
 }  // namespace dgp::viewer

@@ -47,7 +47,7 @@ const Algorithm& replay_algorithm(const grader::Task& task) {
   algorithm.name = "replay " + task.test;
   algorithm.description = "the operations of graded test " + task.test;
   algorithm.test_only = true;
-  algorithm.run = [task](Ops& ops, const Parameters&) {
+  algorithm.run = [task](const Track&, Ops& ops, std::span<const std::string>) {
     for (std::size_t k = 0; k < task.operations.size(); ++k) {
       ops.iteration(int(k + 1));
       run_one(ops, task, k);

@@ -31,11 +31,11 @@ Run::~Run() {
 
 void Run::work(const std::shared_ptr<State>& state, const RunRequest& request) {
   RunOutcome outcome;
-  OpsOptions options{request.track, &state->journal, request.checked, &state->cancel,
-                     request.budget};
+  OpsOptions options{request.ops_track ? request.ops_track : request.track, &state->journal,
+                     request.checked, &state->cancel, request.budget};
   Ops ops(state->mesh, options);
   try {
-    request.algorithm->run(ops, request.parameters);
+    request.algorithm->run(*request.track, ops, settings_of(request.parameters));
     outcome.status = RunStatus::Finished;
   } catch (const OpsStopped& stopped) {
     outcome.status = stopped.reason() == OpsStopped::Reason::Cancelled ? RunStatus::Cancelled

@@ -32,9 +32,10 @@ struct RunOutcome {
 struct RunRequest {
   const Algorithm* algorithm = nullptr;
   Parameters parameters;
-  const Track* track = nullptr;
+  const Track* track = nullptr;  // whose algorithm runs
   bool checked = false;
   std::size_t budget = std::numeric_limits<std::size_t>::max();
+  const Track* ops_track = nullptr;  // whose local operations it calls; nullptr: track
 };
 
 class Run {

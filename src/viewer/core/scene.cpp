@@ -33,6 +33,7 @@ SceneAlgorithm parse_algorithm(const json& a) {
       out.parameters.emplace_back(key, value_text(value));
   }
   out.track = a.value("track", std::string());
+  out.ops_track = a.value("ops_track", std::string());
   out.checked = a.value("checked", false);
   out.run = a.value("run", false);
   return out;

@@ -6,6 +6,7 @@
 //    "display": {"shading": "flat", "wireframe": true, "color_map": "valence"},
 //    "algorithm": {"name": "random_local_operations", "parameters": {"count": 300},
 //                  "track": "reference", "checked": true, "run": true},
+//    (an algorithm may also give "ops_track": whose local operations it calls)
 //    "presentation": false}
 // "mesh" is relative to the scene file; "primitive": "icosphere 2" may replace it.
 
@@ -29,6 +30,7 @@ struct SceneAlgorithm {
   std::string name;
   std::vector<std::pair<std::string, std::string>> parameters;  // as text, set_parameter() parses
   std::string track;                                            // "" = the build's default track
+  std::string ops_track;  // whose local operations the algorithm calls; "" = track's
   bool checked = false;
   bool run = false;  // start it when the scene opens
 };

@@ -151,6 +151,8 @@ RunRequest make_run_request(const std::string& algorithm,
     const std::string key = s.substr(0, eq), value = s.substr(eq + 1);
     if (key == "track")
       request.track = &track_named(value);
+    else if (key == "ops_track")
+      request.ops_track = &track_named(value);
     else if (key == "checked")
       request.checked = value == "on" || value == "true" || value == "1";
     else if (key == "budget")
@@ -245,7 +247,7 @@ bool selection_command(ScriptHost& host, const Command& c) {
       if (c.words[2].rfind("track=", 0) != 0) throw InvalidInput("op: expected track=NAME");
       track = &track_named(c.words[2].substr(6));
     }
-    s.apply(parse_local_op(c.words[1]), *track);
+    s.apply(local_operation(c.words[1]), *track);
   } else {
     return false;
   }

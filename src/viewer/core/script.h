@@ -4,11 +4,12 @@
 //
 //   load scenes/blobby.off         primitive icosphere 2      scene scenes/demo.json
 //   run random_local_operations count=200 seed=3 track=reference checked=on
+//   run loop_subdivide levels=2 weights=loop track=student ops_track=reference
 //   compare random_local_operations count=200     expect_divergence N|none
 //   wait [SECONDS]                 cancel                     expect_status finished
 //   step N | seek K | end | next phase|iteration|operation | prev ...
 //   select v 12 | select none | pick X Y | walk next|prev|twin|vertex|tip|edge|face|halfedge
-//   op flip [track=reference]      undo | redo
+//   op flip|split_edge|... [track=reference]   undo | redo
 //   set wireframe on | set color_map valence | set shading flat ...
 //   camera YAW PITCH [ZOOM] | fit | orbit DX DY | zoom STEPS | size W H
 //   screenshot NAME.png | screenshot_ui NAME.png (with the panels)   print          expect_cursor N
@@ -82,7 +83,9 @@ class ScriptHost {
 void run_script(ScriptHost& host, const std::vector<Command>& commands, const std::string& name,
                 std::ostream& log);
 
-// Starts an algorithm from "key=value" words (parameters, track=..., checked=on).
+// Starts an algorithm from "key=value" words: its parameters (checked against its schema),
+// track= (whose algorithm), ops_track= (whose local operations; default: track), checked=on
+// and budget=N. \throw InvalidInput naming what is wrong.
 RunRequest make_run_request(const std::string& algorithm, const std::vector<std::string>& settings);
 
 }  // namespace dgp::viewer

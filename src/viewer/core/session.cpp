@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "assignment/functions.h"
 #include "assignment/ops.h"
 #include "mesh/errors.h"
 #include "mesh/validate.h"
@@ -9,23 +10,29 @@
 namespace dgp::viewer {
 
 namespace {
-constexpr const char* kOpNames[] = {"flip",          "split",    "collapse", "triangulate",
-                                    "collapse_face", "dissolve", "extrude"};
 constexpr std::size_t kMaxPendingTouched = 1 << 20;  // beyond this a full rebuild is cheaper
 }  // namespace
 
-const char* local_op_name(LocalOp op) { return kOpNames[int(op)]; }
-
-LocalOp parse_local_op(std::string_view name) {
-  for (int i = 0; i < 7; ++i) {
-    if (name == kOpNames[i]) return LocalOp(i);
+char operation_key(const FunctionInfo& op) {
+  std::string taken = "z";
+  for (const FunctionInfo& earlier : assignment_functions()) {
+    if (earlier.kind != FunctionKind::LocalOperation) continue;
+    char key = 0;
+    for (const char c : short_name(earlier))
+      if (c >= 'a' && c <= 'z' && taken.find(c) == std::string::npos) {
+        key = c;
+        break;
+      }
+    if (&earlier == &op) return key;
+    if (key) taken += key;
   }
-  throw InvalidInput("unknown operation '" + std::string(name) +
-                     "' (flip, split, collapse, triangulate, collapse_face, dissolve, extrude)");
+  return 0;
 }
 
-bool takes_face(LocalOp op) {
-  return op == LocalOp::Triangulate || op == LocalOp::CollapseFace || op == LocalOp::Extrude;
+const FunctionInfo* operation_of_key(char letter) {
+  for (const FunctionInfo& op : assignment_functions())
+    if (op.kind == FunctionKind::LocalOperation && operation_key(op) == letter) return &op;
+  return nullptr;
 }
 
 struct Session::Edit {
@@ -133,8 +140,11 @@ void Session::start_run(RunRequest request) {
   edit_.reset();
   edit_culprits_.clear();
   run_reported_ = false;
-  say(MessageLevel::Info, "running " + run_->request().algorithm->name + " on the " +
-                              std::string(run_->request().track->name) + " track");
+  const RunRequest& r = run_->request();
+  std::string tracks = std::string(r.track->name) + " track";
+  if (r.ops_track && r.ops_track != r.track)
+    tracks += " with the " + std::string(r.ops_track->name) + " track's local operations";
+  say(MessageLevel::Info, "running " + r.algorithm->name + " on the " + tracks);
 }
 
 void Session::cancel_run() {
@@ -167,52 +177,18 @@ void Session::end_run_to_edit() {
 
 namespace {
 
-ElementRef ref(Vertex v) { return {ElementKind::Vertex, v.index()}; }
-ElementRef ref(Edge e) { return {ElementKind::Edge, e.index()}; }
-ElementRef ref(Face f) { return {ElementKind::Face, f.index()}; }
-
-template <class Result>
-std::optional<ElementRef> as_ref(const std::optional<Result>& r) {
-  return r ? std::optional<ElementRef>(ref(*r)) : std::nullopt;
+// The track's operation on the edit mesh through checked Ops: a refusal that changed the
+// mesh or a result that breaks an invariant near the operation stops it (OpsStopped).
+std::optional<ElementRef> run_local_op(const FunctionInfo& op, const Track& track, Mesh& m,
+                                       Journal& journal, const ElementRef& target) {
+  Ops ops(m, OpsOptions{.track = &track, .journal = &journal, .checked = true});
+  return ops.apply(op.name, target);
 }
 
-// The track's function on the edit mesh. Flip, split, collapse and triangulate go through
-// Ops in checked mode (local validation, an invalid step on failure); the extra-credit ones
-// are not in Ops, so they are validated here over the whole mesh.
-std::optional<ElementRef> run_local_op(LocalOp op, const Track& track, Mesh& m, Journal& journal,
-                                       Index i, const std::string& call) {
-  if (int(op) <= int(LocalOp::Triangulate)) {
-    Ops ops(m, OpsOptions{&track, &journal, true});
-    switch (op) {
-      case LocalOp::Flip: return as_ref(ops.flip(m.edge(i)));
-      case LocalOp::Split: return as_ref(ops.split(m.edge(i)));
-      case LocalOp::Collapse: return as_ref(ops.collapse(m.edge(i)));
-      default: return as_ref(ops.triangulate(m.face(i)));
-    }
-  }
-  std::optional<ElementRef> result;
-  if (op == LocalOp::CollapseFace) result = as_ref(track.collapse_face(m, m.face(i)));
-  if (op == LocalOp::Dissolve) result = as_ref(track.dissolve_edge(m, m.edge(i)));
-  if (op == LocalOp::Extrude) result = as_ref(track.extrude_face(m, m.face(i)));
-  if (!result) {
-    if (journal.has_pending_changes()) {
-      throw OpsStopped(OpsStopped::Reason::InvariantBroken, call + " refused but changed the mesh");
-    }
-    return result;
-  }
-  if (const ValidationReport report = validate(m); !report.ok()) {
-    std::vector<ElementRef> culprits;
-    for (const Violation& v : report.violations) culprits.push_back({v.kind, v.index});
-    throw OpsStopped(OpsStopped::Reason::InvariantBroken,
-                     call + " broke " + report.violations.front().to_string(), culprits);
-  }
-  const ElementKind kind = takes_face(op) ? ElementKind::Face : ElementKind::Edge;
-  journal.commit(call, StepKind::Operation, {{kind, i}, *result}, StepStatus::Valid);
-  return result;
-}
+bool takes_face(const FunctionInfo& op) { return op.element == kind_name(ElementKind::Face); }
 
 // The element an operation runs on, from the selection; nullopt with `why` set.
-std::optional<Index> op_target(const Mesh& mesh, LocalOp op, const ElementRef& s,
+std::optional<Index> op_target(const Mesh& mesh, const FunctionInfo& op, const ElementRef& s,
                                std::string& why) {
   if (!exists(mesh, s)) {
     why = element_name(s.kind, s.index) + " no longer exists";
@@ -223,18 +199,18 @@ std::optional<Index> op_target(const Mesh& mesh, LocalOp op, const ElementRef& s
     if (s.kind == ElementKind::Halfedge && mesh.halfedge_record(s.index).face != kNoIndex) {
       return mesh.halfedge_record(s.index).face;
     }
-    why = std::string(local_op_name(op)) + " needs a face (or a halfedge inside one)";
+    why = std::string(short_name(op)) + " needs a face (or a halfedge inside one)";
     return std::nullopt;
   }
   if (s.kind == ElementKind::Edge) return s.index;
   if (s.kind == ElementKind::Halfedge) return s.index / 2;
-  why = std::string(local_op_name(op)) + " needs an edge or a halfedge";
+  why = std::string(short_name(op)) + " needs an edge or a halfedge";
   return std::nullopt;
 }
 
 }  // namespace
 
-bool Session::apply(LocalOp op, const Track& track) {
+bool Session::apply(const FunctionInfo& op, const Track& track) {
   if (running()) return say(MessageLevel::Error, "a run is in progress: cancel it first"), false;
   if (!selection) return say(MessageLevel::Warning, "select an edge or a face first"), false;
   std::string why;
@@ -244,14 +220,13 @@ bool Session::apply(LocalOp op, const Track& track) {
   Journal& journal = edit_->journal;
   journal.seek(cursor());  // the writer's mesh must be the one shown
   const std::size_t before = journal.cursor();
-  const std::string call =
-      std::string(local_op_name(op)) + " " +
-      element_name(takes_face(op) ? ElementKind::Face : ElementKind::Edge, *target);
+  const ElementRef element{takes_face(op) ? ElementKind::Face : ElementKind::Edge, *target};
+  const std::string call = std::string(short_name(op)) + " " + element_name(element.kind, *target);
   std::optional<ElementRef> result;
   std::string failure;
   std::vector<ElementRef> culprits;
   try {
-    result = run_local_op(op, track, edit_->mesh, journal, *target, call);
+    result = run_local_op(op, track, edit_->mesh, journal, element);
   } catch (const OpsStopped& stopped) {
     failure = stopped.what();
     culprits = stopped.culprits();

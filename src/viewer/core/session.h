@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "assignment/functions.h"
 #include "assignment/track.h"
 #include "journal/journal.h"
 #include "viewer/core/run.h"
@@ -16,10 +17,12 @@
 
 namespace dgp::viewer {
 
-enum class LocalOp { Flip, Split, Collapse, Triangulate, CollapseFace, Dissolve, Extrude };
-const char* local_op_name(LocalOp op);          // "flip", "split", ... as `dgp apply` spells them
-LocalOp parse_local_op(std::string_view name);  // \throw InvalidInput naming the known ones
-bool takes_face(LocalOp op);
+// The letter that applies local operation `op` with Shift in the window: the first letter
+// of its short name that no earlier operation took (and not 'z', Ctrl+Shift+Z is redo):
+// 'f' flip, 's' split, 'c' collapse, 't' triangulate, 'o' collapse_face, ...
+char operation_key(const FunctionInfo& op);
+// The local operation of that letter (lower case), or nullptr.
+const FunctionInfo* operation_of_key(char letter);
 
 enum class MessageLevel { Info, Warning, Error };
 struct Message {
@@ -46,7 +49,8 @@ class Session {
   // a face op its face) with the track, validates the result and, when it broke the mesh,
   // undoes it, keeps the validator's culprits highlighted and says why. A run's history,
   // once the run has ended, becomes an edit history from the step shown. True when applied.
-  bool apply(LocalOp op, const Track& track);
+  // `op` is a local operation of the assignment table (local_operation(), functions.h).
+  bool apply(const FunctionInfo& op, const Track& track);
   bool undo();  // edits: the journal's undo; runs: one step back
   bool redo();
 

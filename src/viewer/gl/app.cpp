@@ -61,12 +61,15 @@ void App::open_scene(const std::string& path) {
   for (const auto& [key, value] : scene.algorithm->parameters)
     settings.push_back(key + "=" + value);
   if (!scene.algorithm->track.empty()) settings.push_back("track=" + scene.algorithm->track);
+  if (!scene.algorithm->ops_track.empty())
+    settings.push_back("ops_track=" + scene.algorithm->ops_track);
   if (scene.algorithm->checked) settings.push_back("checked=on");
   const RunRequest request = make_run_request(scene.algorithm->name, settings);
   for (std::size_t i = 0; i < algorithms().size(); ++i) {
     if (&algorithms()[i] == request.algorithm) ui_.algorithm = int(i);
   }
   ui_.parameters = request.parameters, ui_.track = request.track, ui_.checked = request.checked;
+  ui_.ops_track = request.ops_track;
   if (scene.algorithm->run) start_run();
 }
 
@@ -175,6 +178,8 @@ void App::set_side_by_side(bool on) {
   ui_.divergence_checked = 0, ui_.divergence.reset();
 }
 
+// The request's ops_track, when set, stays on both sides: student and reference algorithm on
+// the same local operations (A2 graded independently of A1).
 void App::compare(const RunRequest& request) {
   if (!views_[1]) set_side_by_side(true);
   RunRequest r = request;
@@ -194,6 +199,7 @@ void App::wait_runs(double seconds) {
 void App::start_run() {
   RunRequest request{&algorithms()[std::size_t(ui_.algorithm)], ui_.parameters, ui_.track,
                      ui_.checked};
+  request.ops_track = ui_.ops_track;
   try {
     if (views_[1]) {
       compare(request);  // side by side: student on the left, reference on the right

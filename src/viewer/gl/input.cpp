@@ -53,18 +53,11 @@ void App::on_cursor(double x, double y) {
 void App::on_scroll(double dy) { camera_.zoom(dy); }
 
 namespace {
-// Shift + letter: a local operation on the selection.
-std::optional<LocalOp> op_key(int key) {
-  switch (key) {
-    case GLFW_KEY_F: return LocalOp::Flip;
-    case GLFW_KEY_S: return LocalOp::Split;
-    case GLFW_KEY_C: return LocalOp::Collapse;
-    case GLFW_KEY_T: return LocalOp::Triangulate;
-    case GLFW_KEY_X: return LocalOp::CollapseFace;
-    case GLFW_KEY_D: return LocalOp::Dissolve;
-    case GLFW_KEY_E: return LocalOp::Extrude;
-    default: return std::nullopt;
-  }
+// Shift + letter: a local operation on the selection (operation_key(); GLFW's letter keys
+// are the upper-case ASCII codes).
+const FunctionInfo* op_key(int key) {
+  if (key < GLFW_KEY_A || key > GLFW_KEY_Z) return nullptr;
+  return operation_of_key(char('a' + (key - GLFW_KEY_A)));
 }
 
 std::optional<Walk> walk_key(int key) {
@@ -84,8 +77,8 @@ std::optional<Walk> walk_key(int key) {
 void App::on_key(int key, int mods) {
   const bool shift = mods & GLFW_MOD_SHIFT, ctrl = mods & GLFW_MOD_CONTROL;
   Session& s = session();
-  if (shift && op_key(key)) {
-    s.apply(*op_key(key), *ui_.track);
+  if (const FunctionInfo* op = shift && !ctrl ? op_key(key) : nullptr) {
+    s.apply(*op, *ui_.track);
     return;
   }
   if (!ctrl && !shift && walk_key(key)) {

@@ -87,9 +87,14 @@ void App::panel_selection() {
   }
   ImGui::Separator();
   ImGui::Text("operations on the %s track (Tab switches):", std::string(ui_.track->name).c_str());
-  for (int i = 0; i < 7; ++i) {
-    if (i % 4) ImGui::SameLine();
-    if (ImGui::Button(local_op_name(LocalOp(i)))) s.apply(LocalOp(i), *ui_.track);
+  int shown = 0;
+  for (const FunctionInfo& op : assignment_functions()) {
+    if (op.kind != FunctionKind::LocalOperation) continue;
+    if (shown++ % 4) ImGui::SameLine();
+    if (ImGui::Button(std::string(short_name(op)).c_str())) s.apply(op, *ui_.track);
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("%s (%s, handout %s)", std::string(op.name).c_str(),
+                        std::string(op.element).c_str(), std::string(op.section).c_str());
   }
   if (ImGui::Button("undo (Z)")) s.undo();
   ImGui::SameLine();
@@ -127,11 +132,18 @@ void App::panel_legend() {
   ImGui::SetNextWindowBgAlpha(0.75f);
   ImGui::Begin("keys (L hides)", nullptr,
                ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoMove);
+  std::string operations;  // "Shift+F flip  Shift+S split ...", four to a line
+  int shown = 0;
+  for (const FunctionInfo& op : assignment_functions()) {
+    if (op.kind != FunctionKind::LocalOperation || !operation_key(op)) continue;
+    operations += std::string(shown && shown % 4 == 0 ? "\n" : shown ? "  " : "") + "Shift+" +
+                  char(operation_key(op) - 'a' + 'A') + " " + std::string(short_name(op));
+    ++shown;
+  }
+  ImGui::TextUnformatted(("mouse: drag orbit, shift/right-drag pan, wheel zoom, click select\n"
+                          "N/M next/prev  T twin  V vertex  E edge  F face  H halfedge\n" +
+                          operations + "  Tab track\n").c_str());
   ImGui::TextUnformatted(
-      "mouse: drag orbit, shift/right-drag pan, wheel zoom, click select\n"
-      "N/M next/prev  T twin  V vertex  E edge  F face  H halfedge\n"
-      "Shift+F flip  Shift+S split  Shift+C collapse  Shift+T triangulate\n"
-      "Shift+D dissolve  Shift+X collapse face  Shift+E extrude  Tab track\n"
       "Z undo  Y redo   Enter run  Esc cancel\n"
       "Left/Right step  Shift+Left/Right iteration  Up/Down phase\n"
       "Home/End  Space play  -/= speed\n"

@@ -1,11 +1,73 @@
 // The run panel (algorithm, parameters, track, checked mode, run and cancel) and the
 // timeline (steps, phases, iterations, play, scrub, the step's label and the message).
 
+#include <charconv>
+
 #include <imgui.h>
 
 #include "viewer/gl/app.h"
 
 namespace dgp::viewer::gl {
+namespace {
+
+// One parameter as its schema says: an int slider (a drag over a wide range), a double
+// drag, a checkbox or a combo of the choices; the value stays the canonical text.
+void parameter_widget(Parameter& p) {
+  const OptionSpec& spec = p.option.spec;
+  const std::string label(spec.name);
+  std::string value = p.value;
+  bool changed = false;
+  switch (spec.type) {
+    case OptionType::Int: {
+      int x = 0;
+      std::from_chars(p.value.data(), p.value.data() + p.value.size(), x);
+      const int low = int(spec.min), high = int(spec.max);
+      changed = high - low <= 100 ? ImGui::SliderInt(label.c_str(), &x, low, high)
+                                  : ImGui::DragInt(label.c_str(), &x, 1.0f, low, high, "%d",
+                                                   ImGuiSliderFlags_AlwaysClamp);
+      value = std::to_string(x);
+      break;
+    }
+    case OptionType::Double: {
+      double x = 0;
+      std::from_chars(p.value.data(), p.value.data() + p.value.size(), x);
+      changed = ImGui::DragScalar(label.c_str(), ImGuiDataType_Double, &x,
+                                  float((spec.max - spec.min) / 200), &spec.min, &spec.max,
+                                  "%.4g", ImGuiSliderFlags_AlwaysClamp);
+      value = options_detail::format_double(x);
+      break;
+    }
+    case OptionType::Bool: {
+      bool on = p.value == "true";
+      changed = ImGui::Checkbox(label.c_str(), &on);
+      value = on ? "true" : "false";
+      break;
+    }
+    case OptionType::Enum:
+      if (ImGui::BeginCombo(label.c_str(), p.value.c_str())) {
+        for (std::string_view choice : spec.choices) {
+          if (ImGui::Selectable(std::string(choice).c_str(), choice == p.value)) {
+            value = std::string(choice);
+            changed = true;
+          }
+        }
+        ImGui::EndCombo();
+      }
+      break;
+  }
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("%s (default %s)", std::string(spec.help).c_str(),
+                      p.option.default_value.c_str());
+  if (changed) {
+    try {
+      p.value = canonical_value(spec, value);
+    } catch (const InvalidInput&) {
+      // the widgets keep within the schema; a value outside it is not taken
+    }
+  }
+}
+
+}  // namespace
 
 void App::panel_run() {
   const auto& list = algorithms();
@@ -20,17 +82,21 @@ void App::panel_run() {
     ImGui::EndCombo();
   }
   ImGui::TextWrapped("%s", list[std::size_t(ui_.algorithm)].description.c_str());
-  for (Parameter& p : ui_.parameters) {
-    double value = p.value;
-    if (ImGui::InputDouble(p.name.c_str(), &value, p.integer ? 1.0 : 0.1, 10.0,
-                           p.integer ? "%.0f" : "%.4g")) {
-      p.value = std::clamp(p.integer ? std::round(value) : value, p.min, p.max);
-    }
-  }
+  for (Parameter& p : ui_.parameters) parameter_widget(p);
   for (std::string_view name : linked_tracks()) {
     if (ImGui::RadioButton(std::string(name).c_str(), ui_.track->name == name))
       ui_.track = &track_named(name);
     ImGui::SameLine();
+  }
+  ImGui::NewLine();
+  // An algorithm may call another side's local operations (A2 on the reference's A1).
+  const std::string ops_label = ui_.ops_track ? std::string(ui_.ops_track->name) : "same track";
+  if (ImGui::BeginCombo("local operations", ops_label.c_str())) {
+    if (ImGui::Selectable("same track", !ui_.ops_track)) ui_.ops_track = nullptr;
+    for (std::string_view name : linked_tracks())
+      if (ImGui::Selectable(std::string(name).c_str(), ui_.ops_track && ui_.ops_track->name == name))
+        ui_.ops_track = &track_named(name);
+    ImGui::EndCombo();
   }
   ImGui::Checkbox("checked", &ui_.checked);
   const bool running = session().running();
