@@ -20,9 +20,9 @@ function(dgp_track_side name)
   target_link_libraries(dgp_${name} PUBLIC dgp_assignment)
 endfunction()
 
-set(dgp_student_sources ${PROJECT_SOURCE_DIR}/student/local_ops.cpp
-                        ${PROJECT_SOURCE_DIR}/student/queries.cpp
-                        ${PROJECT_SOURCE_DIR}/student/subdivision.cpp)
+# One student file per assignment part (student/local_ops.cpp, student/queries.cpp, ...):
+# a new part is a new file here, and nothing to list.
+file(GLOB dgp_student_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/student/*.cpp)
 dgp_track_side(student ${dgp_student_sources})
 # Student code: a vector index out of range aborts with a message (it is also how
 # submissions are compiled, submission_config.json), and a warning in a half-written
@@ -30,18 +30,40 @@ dgp_track_side(student ${dgp_student_sources})
 target_compile_definitions(dgp_student PRIVATE _GLIBCXX_ASSERTIONS)
 set_property(SOURCE ${dgp_student_sources} APPEND PROPERTY COMPILE_OPTIONS -Wno-error)
 
+# reference/ mirrors student/: the reference of student/PART.cpp is the folder
+# reference/PART/ (every .cpp in it) or the single file reference/PART.cpp. A part without
+# one, with both, or a reference source beside no student file stops the configure.
+function(dgp_reference_sources out)
+  set(reference ${PROJECT_SOURCE_DIR}/reference)
+  set(parts)
+  set(sources)
+  foreach(student_source IN LISTS dgp_student_sources)
+    cmake_path(GET student_source STEM part)
+    list(APPEND parts ${part})
+    file(GLOB folder_sources CONFIGURE_DEPENDS ${reference}/${part}/*.cpp)
+    if(EXISTS ${reference}/${part}.cpp AND folder_sources)
+      message(FATAL_ERROR "reference/${part}.cpp and reference/${part}/ both exist: keep one")
+    elseif(EXISTS ${reference}/${part}.cpp)
+      list(APPEND sources ${reference}/${part}.cpp)
+    elseif(folder_sources)
+      list(APPEND sources ${folder_sources})
+    else()
+      message(FATAL_ERROR "student/${part}.cpp has no reference: add reference/${part}/*.cpp "
+                          "(or reference/${part}.cpp)")
+    endif()
+  endforeach()
+  file(GLOB stray CONFIGURE_DEPENDS RELATIVE ${reference} ${reference}/*.cpp ${reference}/*/*.cpp)
+  foreach(file IN LISTS stray)
+    string(REGEX REPLACE "[/.].*" "" part ${file})
+    if(NOT part IN_LIST parts AND NOT part STREQUAL "grading")
+      message(FATAL_ERROR "reference/${file} belongs to no student file (student/${part}.cpp)")
+    endif()
+  endforeach()
+  set(${out} ${sources} PARENT_SCOPE)
+endfunction()
+
 # The student release has no reference/: that side is then simply absent.
 if(IS_DIRECTORY ${PROJECT_SOURCE_DIR}/reference)
-  dgp_track_side(reference
-    ${PROJECT_SOURCE_DIR}/reference/flip.cpp
-    ${PROJECT_SOURCE_DIR}/reference/split.cpp
-    ${PROJECT_SOURCE_DIR}/reference/collapse.cpp
-    ${PROJECT_SOURCE_DIR}/reference/faces.cpp
-    ${PROJECT_SOURCE_DIR}/reference/collapse_face.cpp
-    ${PROJECT_SOURCE_DIR}/reference/extra.cpp
-    ${PROJECT_SOURCE_DIR}/reference/helpers.cpp
-    ${PROJECT_SOURCE_DIR}/reference/queries.cpp
-    ${PROJECT_SOURCE_DIR}/reference/queries_bvh.cpp
-    ${PROJECT_SOURCE_DIR}/reference/subdivision.cpp
-  )
+  dgp_reference_sources(dgp_reference_part_sources)
+  dgp_track_side(reference ${dgp_reference_part_sources})
 endif()

@@ -29,7 +29,9 @@ foreach(source IN LISTS variant_sources)
     list(APPEND variant_files ${relative})
   endif()
 endforeach()
-file(GLOB variant_headers RELATIVE ${variant_reference} CONFIGURE_DEPENDS ${variant_reference}/*.h)
+file(GLOB variant_headers RELATIVE ${variant_reference} CONFIGURE_DEPENDS ${variant_reference}/*.h
+     ${variant_reference}/*/*.h)
+list(FILTER variant_headers EXCLUDE REGEX "^grading/")
 list(APPEND variant_files ${variant_headers})
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
              ${CMAKE_CURRENT_LIST_DIR}/variants.cmake)
@@ -94,7 +96,8 @@ function(dgp_variant_runner id file mutated)
     endif()
   endforeach()
   add_executable(dgp-variant-${id} $<TARGET_OBJECTS:dgp_runner_main> ${mutated})
-  target_include_directories(dgp-variant-${id} PRIVATE ${variant_dir}/base)  # helpers.h
+  cmake_path(GET file PARENT_PATH part)  # the part's folder holds its headers (helpers.h)
+  target_include_directories(dgp-variant-${id} PRIVATE ${variant_dir}/base/${part})
   target_compile_options(dgp-variant-${id} PRIVATE
                          -include ${PROJECT_SOURCE_DIR}/src/assignment/track.h)
   target_link_libraries(dgp-variant-${id} PRIVATE ${objects} dgp_variant_side
