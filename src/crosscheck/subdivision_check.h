@@ -6,11 +6,16 @@
 // What is compared, level by level:
 //   loop_subdivide (weights=loop)  vs OpenMesh::Subdivider::Uniform::LoopT on a TriMesh
 //   catmull_clark_subdivide        vs OpenMesh::Subdivider::Uniform::CatmullClarkT on a PolyMesh
-// Both sides keep the input's vertex indices for the old vertices; every new vertex is
-// matched by the old elements it was born from (see match_level in subdivision_check.cpp),
-// never by its index or position. Then the counts, the faces and the positions (within
-// 1e-9 of the input's bounding-box diagonal) must agree. Before the next level OpenMesh's
-// positions are set to ours, so that an excluded rule's difference does not spread.
+// Matching, by structure: an old vertex is matched to its copy (both sides append new
+// vertices after the old ones, which the face comparison would catch otherwise); a new
+// vertex to the OpenMesh vertex born from the same old edge (its two old neighbours) or,
+// for a Catmull-Clark face point (no old neighbour), the same old face (the old vertices
+// two steps away), never by index or position (see origin_of in subdivision_check.cpp).
+// Then the counts, the faces and the positions (within 1e-9 of the level's input
+// bounding-box diagonal) must agree. Before the next level OpenMesh's positions are set
+// to ours, so that an excluded rule's difference does not spread. OpenMesh runs with
+// double points and normals (LoopT sums through vector_cast<Normal>: float normals would
+// round Loop's positions to float, about 1e-9 of the diagonal).
 //
 // Where the two differ (read from OpenMesh 9's LoopT.hh and CatmullClarkT_impl.hh):
 // - Catmull-Clark, boundary vertex [excluded]: ours 1/8, 3/4, 1/8 of its two boundary
