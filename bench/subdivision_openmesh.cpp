@@ -1,14 +1,16 @@
 // OpenMesh's side of the subdivision benchmark (bench/subdivision_run.sh):
 //   dgp_bench_subdivision_openmesh loop|catmull_clark FILE
-// reads FILE with OpenMesh::IO::read_mesh (double points and normals: TriMesh for LoopT, PolyMesh for
-// CatmullClarkT), runs one level and prints the same JSON line as dgp_bench_subdivision_ours.
+// reads FILE with OpenMesh::IO::read_mesh (double points and normals: TriMesh for LoopT, PolyMesh
+// for CatmullClarkT), runs one level and prints the same JSON line as dgp_bench_subdivision_ours.
 //   dgp_bench_subdivision_openmesh make IN OUT
 // writes one level of LoopT on IN to OUT (how the benchmark makes its 200k-face input).
 // Exit 1 when OpenMesh fails.
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <string>
 #include <sys/resource.h>
+#include <type_traits>
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
@@ -48,11 +50,17 @@ int run(const char* file) {
     return 1;
   }
   const std::size_t faces_in = mesh.n_faces();
+  Subdivider subdivider;
+  if constexpr (std::is_same_v<Mesh, TriMesh>) {
+    // LoopT's table of weights covers valences below 50 and is indexed unchecked.
+    std::size_t valence = 0;
+    for (auto v : mesh.vertices()) valence = std::max<std::size_t>(valence, mesh.valence(v));
+    subdivider.init_weights(std::max<std::size_t>(valence + 1, 50));
+  }
   const long baseline = peak_kib();
   const double cpu_start = cpu_seconds();
   const auto start = std::chrono::steady_clock::now();
   {
-    Subdivider subdivider;
     if (!subdivider(mesh, 1)) {
       std::cerr << file << ": the OpenMesh subdivider failed\n";
       return 1;
@@ -72,7 +80,7 @@ int make(const char* in, const char* out) {
   OpenMesh::Subdivider::Uniform::LoopT<TriMesh, double> loop;
   if (!loop(mesh, 1)) return std::cerr << in << ": LoopT failed\n", 1;
   OpenMesh::IO::Options options;
-  options += OpenMesh::IO::Options::Binary;  // binary PLY keeps every bit of the doubles
+  options += OpenMesh::IO::Options::Binary;  // float coordinates: both sides read the same values
   if (!OpenMesh::IO::write_mesh(mesh, out, options, 17))
     return std::cerr << out << ": OpenMesh could not write it\n", 1;
   std::cout << out << ": " << mesh.n_vertices() << " vertices, " << mesh.n_faces() << " faces\n";
