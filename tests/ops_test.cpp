@@ -1,7 +1,13 @@
 // Protects the Ops dispatcher: it calls the configured track, records a journal step per
 // operation, stops a broken operation in checked mode naming the invariant, and honours
-// cancellation and the operation budget.
+// cancellation and the operation budget. For algorithms: direct writes (moves) become
+// their own step, checked mode validates steps, collapse places the survivor, every call
+// can be cancelled, and the algorithm's track is not the local operations' track.
 #include <atomic>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <thread>
 
 #include <catch2/catch.hpp>
 
@@ -130,4 +136,243 @@ TEST_CASE("Ops restores the mesh's observer when it ends", "[ops]") {
   MeshObserver* const observer = mesh.observer();
   { Ops ops(mesh, {.track = &reference_track(), .journal = &journal}); }
   CHECK(mesh.observer() == observer);
+}
+
+// --- for algorithms: direct writes, placement, stopping, two tracks ---
+
+namespace {
+
+glm::dvec3 lifted(Vertex v) { return v.position() + glm::dvec3(0, 0, 0.01); }
+
+bool stopped_for(const OpsStopped& stop, OpsStopped::Reason reason) {
+  INFO(stop.what());
+  return stop.reason() == reason;
+}
+
+}  // namespace
+
+TEST_CASE("direct writes before an operation become their own step", "[ops][journal]") {
+  Mesh mesh = icosphere(1);
+  Journal journal(mesh);
+  Ops ops(mesh, {.track = &reference_track(), .journal = &journal});
+
+  SECTION("moves are counted by distinct vertex and undo apart from the operation") {
+    for (Index i = 0; i < 12; ++i) ops.move(mesh.vertex(i), lifted(mesh.vertex(i)));
+    ops.move(mesh.vertex(3), lifted(mesh.vertex(3)));  // a second move of v3
+    const glm::dvec3 moved3 = mesh.vertex(3).position();
+    const Edge e = first_interior_edge(mesh);
+    REQUIRE(ops.split(e));
+    REQUIRE(journal.size() == 2);
+    CHECK(journal.step(1)->label == "moved 12 vertices");
+    CHECK(journal.step(1)->kind == StepKind::Explicit);
+    CHECK(journal.step(2)->label == "split " + to_string(e));
+    CHECK(journal.step(2)->delta.vertices().size() <= 2);  // not the 12 moves
+    CHECK(ops.moves() == 13);
+    journal.undo();
+    CHECK(mesh.n_vertices() == 42);
+    CHECK(mesh.vertex(3).position() == moved3);
+  }
+  SECTION("other direct writes are named by what they wrote") {
+    mesh.vertex(0).set_position({0, 0, 2});  // not through ops.move
+    REQUIRE(ops.flip(first_interior_edge(mesh)));
+    CHECK(journal.step(1)->label == "direct writes: 1 vertex");
+
+    ops.move(mesh.vertex(5), lifted(mesh.vertex(5)));
+    const Halfedge h = mesh.halfedge(40);
+    h.set_next(h.next());  // rewrites h and its next's prev: two halfedge records
+    ops.phase("next");
+    CHECK(journal.step(3)->label == "moved 1 vertex; direct writes: 2 halfedges");
+    CHECK(journal.step(4)->kind == StepKind::Phase);
+  }
+  SECTION("phase and iteration close pending moves first; step() takes the given label") {
+    ops.move(mesh.vertex(1), lifted(mesh.vertex(1)));
+    ops.move(mesh.vertex(2), lifted(mesh.vertex(2)));
+    ops.iteration(1);
+    ops.move(mesh.vertex(1), lifted(mesh.vertex(1)));
+    ops.step("new positions");
+    ops.step("nothing changed");  // an empty marker step
+    REQUIRE(journal.size() == 4);
+    CHECK(journal.step(1)->label == "moved 2 vertices");
+    CHECK(journal.step(2)->label == "iteration 1");
+    CHECK(journal.step(3)->label == "new positions");
+    CHECK(journal.step(3)->delta.vertices().size() == 1);
+    CHECK(journal.step(4)->delta.records() == 0);
+  }
+  SECTION("nothing pending: no extra step") {
+    REQUIRE(ops.split(mesh.edge(0)));
+    REQUIRE(ops.split(mesh.edge(7)));
+    ops.phase("done");
+    CHECK(journal.size() == 3);
+  }
+}
+
+TEST_CASE("collapse with a position places the survivor within the collapse's step", "[ops]") {
+  const glm::dvec3 target(0.1, 0.2, 0.3);
+  SECTION("collapsed") {
+    Mesh mesh = icosphere(1);
+    const Mesh before = mesh;
+    Journal journal(mesh);
+    Ops ops(mesh, {.track = &reference_track(), .journal = &journal, .checked = true});
+    const Edge e = first_interior_edge(mesh);
+    const std::string name = to_string(e);  // before it is erased
+    const auto v = ops.collapse(e, target, "qem 0.02");
+    REQUIRE(v);
+    CHECK(v->position() == target);
+    CHECK(mesh.n_vertices() == 41);
+    REQUIRE(journal.size() == 1);
+    CHECK(journal.step(1)->label == "collapse " + name + " (qem 0.02)");
+    CHECK(journal.step(1)->status == StepStatus::Valid);
+    CHECK(ops.moves() == 0);  // the placement is part of the operation
+    journal.undo();
+    CHECK(mesh.positions() == before.positions());
+  }
+  SECTION("refused: the mesh and every position stay") {
+    Mesh mesh = tetrahedron();
+    const Mesh before = mesh;
+    Ops ops(mesh, {.track = &reference_track(), .checked = true});
+    CHECK_FALSE(ops.collapse(mesh.edge(0), target));
+    CHECK(ops.refusals() == 1);
+    CHECK(mesh.positions() == before.positions());
+  }
+}
+
+TEST_CASE("checked mode validates what a step closes", "[ops][checked]") {
+  Mesh mesh = icosphere(1);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  SECTION("a move to NaN stops at step(), which is journaled as invalid") {
+    Journal journal(mesh);
+    Ops ops(mesh, {.track = &reference_track(), .journal = &journal, .checked = true});
+    ops.move(mesh.vertex(1), lifted(mesh.vertex(1)));
+    ops.step("smooth 1");
+    CHECK(journal.step(1)->status == StepStatus::Valid);
+    ops.move(mesh.vertex(7), {nan, 0, 0});
+    try {
+      ops.step("smooth 2");
+      FAIL("the NaN position was not stopped");
+    } catch (const OpsStopped& stop) {
+      CHECK(stopped_for(stop, OpsStopped::Reason::InvariantBroken));
+      CHECK_THAT(stop.what(), Catch::StartsWith("step \"smooth 2\"") &&
+                                  Catch::Contains("finite-position at v7"));
+      REQUIRE_FALSE(stop.culprits().empty());
+      CHECK(stop.culprits()[0] == ElementRef{ElementKind::Vertex, 7});
+    }
+    REQUIRE(journal.size() == 2);
+    CHECK(journal.step(2)->status == StepStatus::Invalid);
+  }
+  SECTION("broken connectivity written directly stops the next operation before it runs") {
+    Ops ops(mesh, {.track = &reference_track(), .checked = true});  // no journal
+    REQUIRE(ops.split(mesh.edge(0)));
+    flip_missing_one_set_next(mesh, mesh.edge(20));
+    try {
+      ops.split(mesh.edge(5));
+      FAIL("the broken direct writes were not stopped");
+    } catch (const OpsStopped& stop) {
+      CHECK(stopped_for(stop, OpsStopped::Reason::InvariantBroken));
+      CHECK_THAT(stop.what(), Catch::StartsWith("step \"direct writes: ") &&
+                                  Catch::Contains("after op #1) broke "));
+    }
+    CHECK(ops.operations() == 1);
+  }
+  SECTION("unchecked Ops does not validate steps") {
+    Ops ops(mesh, {.track = &reference_track()});
+    ops.move(mesh.vertex(7), {nan, 0, 0});
+    CHECK_NOTHROW(ops.step("smooth"));
+  }
+  SECTION("a vertex of another mesh is refused") {
+    Mesh other = icosphere(0);
+    Ops ops(mesh, {.track = &reference_track(), .checked = true});
+    CHECK_THROWS_AS(ops.move(other.vertex(0), {0, 0, 0}), InvalidInput);
+  }
+}
+
+TEST_CASE("moves, steps, phases and iterations honour cancellation and the budget", "[ops]") {
+  Mesh mesh = icosphere(1);
+  const Mesh before = mesh;
+  SECTION("moves count toward the budget, one each, with operations") {
+    Ops ops(mesh, {.track = &reference_track(), .budget = 4});
+    REQUIRE(ops.split(mesh.edge(0)));
+    for (Index i = 0; i < 3; ++i) ops.move(mesh.vertex(i), lifted(mesh.vertex(i)));
+    const glm::dvec3 kept = mesh.vertex(3).position();
+    try {
+      ops.move(mesh.vertex(3), {0, 0, 0});
+      FAIL("the budget was not enforced");
+    } catch (const OpsStopped& stop) {
+      CHECK(stopped_for(stop, OpsStopped::Reason::BudgetExhausted));
+      CHECK_THAT(stop.what(), Catch::Contains("before moving v3"));
+    }
+    CHECK(mesh.vertex(3).position() == kept);
+    CHECK(ops.moves() == 3);
+    CHECK_NOTHROW(ops.iteration(1));  // markers consume nothing
+    CHECK_THROWS_AS(ops.flip(mesh.edge(9)), OpsStopped);
+  }
+  SECTION("each call checks the flag") {
+    std::atomic<bool> cancel = true;
+    Journal journal(mesh);
+    Ops ops(mesh, {.track = &reference_track(), .journal = &journal, .cancel = &cancel});
+    CHECK_THROWS_WITH(ops.move(mesh.vertex(2), {0, 0, 0}), "cancelled before moving v2");
+    CHECK_THROWS_WITH(ops.phase("smooth"), "cancelled before phase \"smooth\"");
+    CHECK_THROWS_WITH(ops.iteration(3), "cancelled before iteration 3");
+    CHECK(mesh.positions() == before.positions());
+    mesh.vertex(2).set_position({0, 0, 0});  // a direct write: its step is kept
+    CHECK_THROWS_WITH(ops.step("new positions"), "cancelled after step \"new positions\"");
+    REQUIRE(journal.size() == 1);
+    CHECK(journal.step(1)->label == "new positions");
+  }
+  SECTION("a smoothing loop without local operations stops when cancelled from another thread") {
+    std::atomic<bool> cancel = false;
+    Ops ops(mesh, {.track = &reference_track(), .cancel = &cancel});
+    std::thread viewer([&] {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      cancel = true;
+    });
+    int iterations = 0;
+    auto smooth_forever = [&] {
+      for (;; ++iterations) {
+        for (Vertex v : mesh.vertices()) ops.move(v, 0.999 * v.position());
+        ops.step("smoothed");
+      }
+    };
+    CHECK_THROWS_AS(smooth_forever(), OpsStopped);
+    viewer.join();
+    CHECK(ops.operations() == 0);
+    CHECK(ops.moves() > 0);
+  }
+}
+
+namespace {
+
+// A student's algorithm (here a tiny one) that builds on local operations through Ops.
+void split_and_flip_algorithm(Ops& ops, const LoopOptions&) {
+  Mesh& mesh = ops.mesh();
+  ops.phase("split");
+  const auto v = ops.split(first_interior_edge(mesh));
+  REQUIRE(v);
+  ops.phase("flip");
+  for (Halfedge h : v->outgoing())
+    if (ops.flip(h.edge())) break;
+  ops.phase("positions");
+  ops.move(*v, lifted(*v));
+  ops.step("new positions");
+}
+
+}  // namespace
+
+TEST_CASE("the algorithm's track and the local operations' track are separate", "[ops][track]") {
+  Mesh mesh = icosphere(1);
+  Track student_algorithm = student_track();  // its local operations are stubs
+  student_algorithm.loop_subdivide = &split_and_flip_algorithm;
+  SECTION("a student's algorithm on the reference's local operations") {
+    Journal journal(mesh);
+    Ops ops(mesh, {.track = &reference_track(), .journal = &journal, .checked = true});
+    student_algorithm.loop_subdivide(ops, LoopOptions{});
+    CHECK(ops.track().name == "reference");
+    CHECK(ops.operations() == 2);
+    CHECK(mesh.n_vertices() == 43);
+    CHECK(validate(mesh).ok());
+    CHECK(journal.step(journal.size())->label == "new positions");
+  }
+  SECTION("the same algorithm on its own track's stubs reaches them") {
+    Ops ops(mesh, {.track = &student_algorithm});
+    CHECK_THROWS_AS(student_algorithm.loop_subdivide(ops, LoopOptions{}), NotImplemented);
+  }
 }

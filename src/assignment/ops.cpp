@@ -26,18 +26,27 @@ class Ops::Recorder final : public MeshObserver {
 
   void before_write(ElementKind kind, Index index) override {
     if (active_ && !seen(kind, index)) save(kind, index);
+    if (!active_) note_direct(kind, index);
     if (forward_) forward_->before_write(kind, index);
   }
   void after_allocate(ElementKind kind, Index index) override {
     if (active_) touched_.push_back({kind, index});
+    if (!active_) note_direct(kind, index);
     if (forward_) forward_->after_allocate(kind, index);
   }
   void before_garbage_collection() override {
     if (forward_) forward_->before_garbage_collection();
   }
   void after_garbage_collection() override {
+    if (!active_) direct_.clear(), direct_whole_mesh_ = true;  // every index changed
     if (forward_) forward_->after_garbage_collection();
   }
+
+  // Direct writes: the records written outside operations since the last step.
+  bool has_direct_writes() const { return direct_whole_mesh_ || !direct_.list().empty(); }
+  const std::vector<ElementRef>& direct_writes() const { return direct_.list(); }
+  // Validates what the direct writes touched and forgets them.
+  ValidationReport check_direct_writes();
 
   // The records the operation wrote whose values differ from before.
   std::vector<ElementRef> changed() const;
@@ -46,6 +55,11 @@ class Ops::Recorder final : public MeshObserver {
   MeshObserver* forward() const { return forward_; }
 
  private:
+  void note_direct(ElementKind kind, Index index) {
+    if (kind != ElementKind::Edge) return direct_.add(kind, index);
+    direct_.add(ElementKind::Halfedge, 2 * index);  // the list holds records, not edges
+    direct_.add(ElementKind::Halfedge, 2 * index + 1);
+  }
   bool seen(ElementKind kind, Index index) const {
     return std::find(touched_.begin(), touched_.end(), ElementRef{kind, index}) != touched_.end();
   }
@@ -68,7 +82,28 @@ class Ops::Recorder final : public MeshObserver {
   std::vector<HalfedgeRecord> halfedges_before_;
   std::vector<VertexImage> vertices_before_;
   std::vector<Index> faces_before_;
+  detail::TouchedList direct_;
+  bool direct_whole_mesh_ = false;  // a garbage collection ran among the direct writes
 };
+
+ValidationReport Ops::Recorder::check_direct_writes() {
+  ValidationReport report;
+  if (direct_whole_mesh_) {
+    report = validate(mesh_);
+  } else {
+    LocalRegion region;
+    for (const ElementRef& ref : direct_.list()) {
+      if (ref.index >= mesh_.slots(ref.kind)) continue;  // dropped by a journal restore
+      if (ref.kind == ElementKind::Vertex) region.vertices.push_back(ref.index);
+      if (ref.kind == ElementKind::Halfedge) region.halfedges.push_back(ref.index);
+      if (ref.kind == ElementKind::Face) region.faces.push_back(ref.index);
+    }
+    report = validate_local(mesh_, region);
+  }
+  direct_.clear();
+  direct_whole_mesh_ = false;
+  return report;
+}
 
 std::vector<ElementRef> Ops::Recorder::changed() const {
   std::vector<ElementRef> changed;
@@ -203,11 +238,12 @@ std::optional<Result> Ops::run(const char* name, Element element, std::string_vi
 }
 
 void Ops::before_operation(const char* name, const std::string& target) {
+  close_direct_writes();  // their own step, even when this operation is stopped
   if (options_.cancel && options_.cancel->load())
     throw OpsStopped(OpsStopped::Reason::Cancelled,
                      "cancelled before op #" + std::to_string(operations_ + 1) + " " + name +
                          "(" + target + ")");
-  if (operations_ >= options_.budget)
+  if (operations_ + moves_ >= options_.budget)
     throw OpsStopped(OpsStopped::Reason::BudgetExhausted,
                      "operation budget of " + std::to_string(options_.budget) +
                          " exhausted before " + name + "(" + target + ")");
@@ -242,26 +278,135 @@ void Ops::fail(const std::string& label, const std::string& message) {
     options_.journal->commit(label, StepKind::Operation, {}, StepStatus::Invalid, message);
 }
 
+// --- for algorithms: placement and direct writes ---
+
+std::optional<Vertex> Ops::collapse(Edge e, const glm::dvec3& position, std::string_view why) {
+  const auto collapse_edge = track_->collapse_edge;
+  // The placement runs inside the operation: the same step, recorded and validated with it.
+  auto collapse_and_place = [&](Mesh& mesh, Edge edge) {
+    const std::optional<Vertex> survivor = collapse_edge(mesh, edge);
+    if (survivor) survivor->set_position(position);
+    return survivor;
+  };
+  return run<Vertex>("collapse_edge", e, why, collapse_and_place);
+}
+
+bool Ops::cancelled() const { return options_.cancel && options_.cancel->load(); }
+
 void Ops::move(Vertex v, const glm::dvec3& p) {
-  if (options_.cancel && options_.cancel->load())
+  if (cancelled())
     throw OpsStopped(OpsStopped::Reason::Cancelled, "cancelled before moving " + name_of(mesh_, v));
+  if (operations_ + moves_ >= options_.budget)
+    throw OpsStopped(OpsStopped::Reason::BudgetExhausted,
+                     "budget of " + std::to_string(options_.budget) +
+                         " (operations and moves) exhausted before moving " + name_of(mesh_, v));
+  if (options_.checked) {
+    if (v.mesh() != &mesh_)
+      throw InvalidInput("Ops::move: " + to_string(v) + " belongs to another mesh");
+    mesh_.check(v, ElementKind::Vertex, "Ops::move");
+  }
+  ++moves_;
+  if (options_.journal || recorder_) note_move(v.index());
   v.set_position(p);
 }
 
+// Counts distinct moved vertices for the label; a batch starts when nothing is pending
+// (so a commit Ops did not make, e.g. the journal's before a garbage collection, resets it).
+void Ops::note_move(Index v) {
+  if (!has_direct_writes()) moved_.clear(), moved_count_ = 0;
+  moved_count_ += moved_.insert(v);
+}
+
+bool Ops::has_direct_writes() const {
+  if (options_.journal) return options_.journal->has_pending_changes();
+  return recorder_ && recorder_->has_direct_writes();
+}
+
+namespace {
+std::string count_of(std::size_t n, const char* one, const char* many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+std::size_t grown(std::size_t now, std::size_t before) { return now > before ? now - before : 0; }
+}  // namespace
+
+// "moved 12 vertices", "direct writes: 2 vertices, 6 halfedges, 1 face", or both.
+std::string Ops::direct_writes_label() const {
+  std::size_t vertices = 0, halfedges = 0, faces = 0;
+  if (options_.journal) {
+    const detail::PendingDelta& pending = options_.journal->pending();
+    const Sizes now = sizes_of(mesh_);
+    vertices = pending.vertices.size() + grown(now.vertices, pending.before.vertices);
+    halfedges = pending.halfedges.size() + 2 * grown(now.edges, pending.before.edges);
+    faces = pending.faces.size() + grown(now.faces, pending.before.faces);
+  } else if (recorder_) {
+    for (const ElementRef& ref : recorder_->direct_writes()) {
+      vertices += ref.kind == ElementKind::Vertex;
+      halfedges += ref.kind == ElementKind::Halfedge;
+      faces += ref.kind == ElementKind::Face;
+    }
+  }
+  const std::size_t moved = std::min(moved_count_, vertices);
+  std::string label = moved > 0 ? "moved " + count_of(moved, "vertex", "vertices") : "";
+  std::vector<std::string> others;
+  if (vertices > moved) others.push_back(count_of(vertices - moved, "vertex", "vertices"));
+  if (halfedges > 0) others.push_back(count_of(halfedges, "halfedge", "halfedges"));
+  if (faces > 0) others.push_back(count_of(faces, "face", "faces"));
+  if (others.empty()) return label.empty() ? "direct writes" : label;
+  label += label.empty() ? "direct writes: " : "; direct writes: ";
+  for (std::size_t k = 0; k < others.size(); ++k) label += (k ? ", " : "") + others[k];
+  return label;
+}
+
+void Ops::close_direct_writes() {
+  if (has_direct_writes()) close_step(direct_writes_label(), {});
+}
+
+// Commits the pending changes as one Explicit step, validated first in checked mode.
+void Ops::close_step(std::string label, std::vector<ElementRef> focus) {
+  StepStatus status = StepStatus::Unchecked;
+  if (recorder_) {
+    const ValidationReport report = recorder_->check_direct_writes();
+    if (!report.ok()) {
+      const Violation& first = report.violations.front();
+      const std::string message = "step \"" + label + "\" (direct writes after op #" +
+                                  std::to_string(operations_) + ") broke " +
+                                  invariant_name(first.invariant) + " at " +
+                                  element_name(first.kind, first.index) + ": " +
+                                  first.explanation;
+      std::vector<ElementRef> culprits;
+      for (const Violation& v : report.violations) culprits.push_back({v.kind, v.index});
+      if (options_.journal)
+        options_.journal->commit(std::move(label), StepKind::Explicit, {}, StepStatus::Invalid,
+                                 message);
+      moved_count_ = 0;
+      throw OpsStopped(OpsStopped::Reason::InvariantBroken, message, culprits);
+    }
+    status = StepStatus::Valid;
+  }
+  if (options_.journal)
+    options_.journal->commit(std::move(label), StepKind::Explicit, std::move(focus), status);
+  moved_count_ = 0;
+}
+
 void Ops::step(std::string label, std::vector<ElementRef> focus) {
-  if (options_.journal) options_.journal->commit(std::move(label), StepKind::Explicit, std::move(focus));
+  const std::string stopped = cancelled() ? "cancelled after step \"" + label + "\"" : "";
+  close_step(std::move(label), std::move(focus));
+  if (!stopped.empty()) throw OpsStopped(OpsStopped::Reason::Cancelled, stopped);
 }
 
 void Ops::phase(std::string label) {
-  if (!options_.journal) return;
-  if (options_.journal->has_pending_changes()) options_.journal->commit("changes", StepKind::Explicit);
-  options_.journal->commit(std::move(label), StepKind::Phase);
+  close_direct_writes();
+  if (cancelled())
+    throw OpsStopped(OpsStopped::Reason::Cancelled, "cancelled before phase \"" + label + "\"");
+  if (options_.journal) options_.journal->commit(std::move(label), StepKind::Phase);
 }
 
 void Ops::iteration(int i) {
-  if (!options_.journal) return;
-  if (options_.journal->has_pending_changes()) options_.journal->commit("changes", StepKind::Explicit);
-  options_.journal->commit("iteration " + std::to_string(i), StepKind::Iteration);
+  close_direct_writes();
+  if (cancelled())
+    throw OpsStopped(OpsStopped::Reason::Cancelled, "cancelled before iteration " + std::to_string(i));
+  if (options_.journal)
+    options_.journal->commit("iteration " + std::to_string(i), StepKind::Iteration);
 }
 
 }  // namespace dgp

@@ -10,6 +10,18 @@
 // student's local operations), (2) closes a journal step when a journal is attached,
 // (3) in checked mode validates the touched neighbourhood and stops at the first operation
 // that broke an invariant, (4) honours a cancellation flag and (5) an operation budget.
+//
+// Direct writes (move(), or setters an algorithm calls itself) are closed as a step of
+// their own by step(label), or, when none was asked for, before the next operation, phase
+// or iteration: "moved 12 vertices" (distinct vertices moved), "direct writes: 2 vertices,
+// 6 halfedges" otherwise. Checked mode validates what such a step closes (the region the
+// writes touched) like an operation's. Every call (operations, move, step, phase,
+// iteration) checks the cancellation flag, so a loop that only moves vertices can be
+// stopped from the viewer.
+//
+// Two tracks: the caller takes the algorithm from one Track (e.g. the student's
+// loop_subdivide) and gives Ops the track of the local operations (e.g. the reference's
+// split and flip), so an algorithm is graded independently of the student's A1.
 
 #include <atomic>
 #include <cstddef>
@@ -26,11 +38,17 @@
 namespace dgp {
 
 struct OpsOptions {
-  const Track* track = nullptr;  // nullptr: default_track()
-  Journal* journal = nullptr;    // records one step per operation, phase and iteration
-  bool checked = false;          // validate_local after every operation
+  // The local operations' track (flip, split, ...), nullptr: default_track(). Not the
+  // algorithm's: whoever runs an algorithm picks its function from its own Track.
+  const Track* track = nullptr;
+  Journal* journal = nullptr;  // records one step per operation, phase and iteration
+  bool checked = false;        // validate_local after every operation and every step
   const std::atomic<bool>* cancel = nullptr;  // set from another thread to stop
-  std::size_t budget = std::numeric_limits<std::size_t>::max();  // operations allowed
+  // Units of work allowed: each local operation (refusals included) and each move() counts
+  // one, so a smoothing loop is bounded like a remeshing loop. step(), phase() and
+  // iteration() consume none, so they never exhaust it; the call that would exceed it
+  // throws OpsStopped(BudgetExhausted) before changing the mesh.
+  std::size_t budget = std::numeric_limits<std::size_t>::max();
 };
 
 // Why an algorithm was stopped by its Ops. Thrown out of the operation that stopped it.
@@ -63,13 +81,25 @@ class Ops {
   std::optional<Vertex> collapse(Edge e, std::string_view why = {});
   std::optional<Face> triangulate(Face f, std::string_view why = {});
 
-  // Moves v to p, a direct write: the moves since the last step are closed into one step
-  // by the next step(), phase(), iteration() or operation. \throw OpsStopped (cancel).
+  // --- for algorithms (direct writes, placement) ---
+
+  // collapse(e, why), then the surviving vertex moved to `position` within the same step
+  // (QEM's placement); a refusal leaves the mesh, position included, unchanged.
+  // \throw as collapse(e, why).
+  std::optional<Vertex> collapse(Edge e, const glm::dvec3& position, std::string_view why = {});
+
+  // Moves v to p, a direct write that counts one toward the budget. The moves since the
+  // last step are closed as one step by step(label), or by the next operation, phase() or
+  // iteration() as "moved N vertices". \throw OpsStopped (cancel, budget) before writing;
+  // InvalidInput in checked mode for a vertex that is not a live one of this mesh.
   void move(Vertex v, const glm::dvec3& p);
 
-  // Closes the changes an algorithm made directly (e.g. moving vertices) as one step.
+  // Closes the changes an algorithm made directly (e.g. moving vertices) as one step; in
+  // checked mode validates the region they touched first. \throw OpsStopped: checked mode
+  // (InvariantBroken, the step is journaled as Invalid), then cancel (the step is kept).
   void step(std::string label, std::vector<ElementRef> focus = {});
-  // Markers the timeline can jump between. They commit pending changes first.
+  // Markers the timeline can jump between. They close pending direct writes first (as
+  // step() does, with the label above). \throw OpsStopped as step().
   void phase(std::string label);
   void iteration(int i);
 
@@ -77,6 +107,7 @@ class Ops {
   const Track& track() const { return *track_; }
   std::size_t operations() const { return operations_; }  // attempted, refusals included
   std::size_t refusals() const { return refusals_; }
+  std::size_t moves() const { return moves_; }  // move() calls; with operations(), the budget used
 
  private:
   class Recorder;  // observer that collects touched records and forwards to the journal
@@ -88,12 +119,23 @@ class Ops {
                        std::vector<ElementRef> focus);
   void fail(const std::string& label, const std::string& message);
 
+  // Direct writes (see the top of this file).
+  bool cancelled() const;
+  bool has_direct_writes() const;
+  std::string direct_writes_label() const;
+  void close_direct_writes();  // as their own step, if there are any
+  void close_step(std::string label, std::vector<ElementRef> focus);
+  void note_move(Index v);
+
   Mesh& mesh_;
   OpsOptions options_;
   const Track* track_;
   std::unique_ptr<Recorder> recorder_;
   std::size_t operations_ = 0;
   std::size_t refusals_ = 0;
+  std::size_t moves_ = 0;
+  detail::EpochSet moved_;       // vertices moved since the last step (journal or checked)
+  std::size_t moved_count_ = 0;  // distinct ones
 };
 
 }  // namespace dgp

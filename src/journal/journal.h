@@ -178,6 +178,9 @@ class Journal final : public MeshObserver {
   std::size_t commit(std::string label, StepKind kind, std::vector<ElementRef> focus = {},
                      StepStatus status = StepStatus::Unchecked, std::string message = {});
   bool has_pending_changes() const;  // [O(1)]
+  // The step being recorded: the before-images saved so far (records allocated in it have
+  // none) and the sizes it began at; lets Ops label direct writes [O(1)].
+  const detail::PendingDelta& pending() const { return pending_; }
   // Puts the records touched since the last commit back, leaving no step. [O(records)]
   void discard_pending();
 
