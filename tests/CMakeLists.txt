@@ -35,6 +35,12 @@ dgp_add_test(options_test options_test.cpp)
 target_link_libraries(options_test PRIVATE dgp_assignment)
 dgp_add_test(journal_test journal_undo_test.cpp journal_navigation_test.cpp journal_reader_test.cpp)
 target_link_libraries(journal_test PRIVATE dgp_journal)
+dgp_add_test(freeze_test freeze_test.cpp)
+target_link_libraries(freeze_test PRIVATE dgp_journal)
+if(TARGET dgp_grader_runner)  # absent from a student release
+  target_link_libraries(freeze_test PRIVATE dgp_grader_runner)
+  target_compile_definitions(freeze_test PRIVATE DGP_TEST_GRADER_RUNNER)
+endif()
 
 # Assignment tests run on one track. In the student release (no reference/) they run on
 # the student's track: `ctest` tests the student's code. In the instructor's tree they run

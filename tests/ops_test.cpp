@@ -281,7 +281,9 @@ TEST_CASE("checked mode validates what a step closes", "[ops][checked]") {
   SECTION("a vertex of another mesh is refused") {
     Mesh other = icosphere(0);
     Ops ops(mesh, {.track = &reference_track(), .checked = true});
-    CHECK_THROWS_AS(ops.move(other.vertex(0), {0, 0, 0}), InvalidInput);
+    CHECK_THROWS_WITH(ops.move(other.vertex(0), {0, 0, 0}),
+                      "Ops::move: v0 belongs to another mesh");
+    CHECK(other.vertex(0).position() == icosphere(0).vertex(0).position());
   }
 }
 

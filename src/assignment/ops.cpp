@@ -302,7 +302,7 @@ void Ops::move(Vertex v, const glm::dvec3& p) {
                          " (operations and moves) exhausted before moving " + name_of(mesh_, v));
   if (options_.checked) {
     if (v.mesh() != &mesh_)
-      throw InvalidInput("Ops::move: " + to_string(v) + " belongs to another mesh");
+      throw InvalidHandle("Ops::move: " + to_string(v) + " belongs to another mesh");
     mesh_.check(v, ElementKind::Vertex, "Ops::move");
   }
   ++moves_;

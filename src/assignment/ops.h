@@ -91,7 +91,7 @@ class Ops {
   // Moves v to p, a direct write that counts one toward the budget. The moves since the
   // last step are closed as one step by step(label), or by the next operation, phase() or
   // iteration() as "moved N vertices". \throw OpsStopped (cancel, budget) before writing;
-  // InvalidInput in checked mode for a vertex that is not a live one of this mesh.
+  // InvalidHandle in checked mode for a vertex that is not a live one of this mesh.
   void move(Vertex v, const glm::dvec3& p);
 
   // Closes the changes an algorithm made directly (e.g. moving vertices) as one step; in

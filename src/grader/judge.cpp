@@ -125,6 +125,7 @@ std::string student_message(std::string_view message) {
 
 Verdict judge_local_ops(const TestCase& test, const Mesh& input, const Expected& expected,
                         const RunResult& yours, const Mesh& your_mesh) {
+  const FreezeGuard frozen_input(input), frozen_yours(your_mesh), frozen_expected(expected.mesh);
   const double tolerance =
       test.position_tolerance * std::max(bounding_box(input).diagonal(), 1e-300);
   const bool single = expected.operations.size() == 1;

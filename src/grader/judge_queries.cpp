@@ -147,6 +147,7 @@ const char* reason_for(QueryKind kind) {
 
 Verdict judge_queries(const TestCase& test, const Mesh& input, const std::vector<QueryItem>& items,
                       const RunResult& yours) {
+  const FreezeGuard frozen(input);
   const double mesh_tol = 1e-9 * std::max(bounding_box(input).diagonal(), 1e-300);
   std::optional<query::TriangleBvh> oracle;
   for (std::size_t k = 0; k < items.size(); ++k) {

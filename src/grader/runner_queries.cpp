@@ -64,6 +64,7 @@ QueryAnswer answer(const QueryItem& q, const Track& track, const Mesh& mesh,
 }  // namespace
 
 void run_queries(const Task& task, const Track& track, const Mesh& mesh, RunResult& result) {
+  const FreezeGuard frozen(mesh);  // queries only read: a write throws FrozenMesh (checked)
   std::optional<Bvh> bvh;
   for (const QueryItem& q : task.queries) {
     QueryAnswer a;

@@ -25,6 +25,13 @@ class InvalidInput : public Error {
   using Error::Error;
 };
 
+// A write to a mesh frozen by a FreezeGuard (checked builds): "Vertex::set_position on a
+// frozen mesh". Not an InvalidInput: the caller's arguments were fine, its code was not.
+class FrozenMesh : public Error {
+ public:
+  using Error::Error;
+};
+
 // Connectivity that cannot be built or does not hold.
 class TopologyError : public Error {
  public:

@@ -21,6 +21,9 @@ Index through(const std::vector<Index>& remap, Index i) {
 }  // namespace
 
 Remap Mesh::garbage_collection() {
+#ifdef DGP_CHECKED
+  check_writable("Mesh::garbage_collection");
+#endif
   Remap remap;
   std::size_t nv = 0, ne = 0, nf = 0;
   remap.vertex = compaction(vertex_slots(), [&](Index i) { return is_erased(ElementKind::Vertex, i); }, nv);

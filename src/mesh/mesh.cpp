@@ -52,6 +52,11 @@ void throw_orbit_not_closed(Halfedge start, const char* what) {
                       " does not close (the mesh is broken; run validate())");
 }
 
+void throw_frozen(const char* call) {
+  throw FrozenMesh(std::string(call) +
+                   " on a frozen mesh (it is read-only here: only queries may run on it)");
+}
+
 void check_handle(const Handle& h, ElementKind kind, const char* call) {
   if (h.mesh() == nullptr || h.index() == kNoIndex)
     throw InvalidHandle(std::string(call) + ": called on a null " + kind_name(kind));
@@ -121,6 +126,9 @@ Mesh::Mesh(const Mesh& other)
 }
 
 Mesh& Mesh::operator=(const Mesh& other) {
+#ifdef DGP_CHECKED
+  check_writable("Mesh::operator=");
+#endif
   if (this == &other) return *this;
   halfedges_ = other.halfedges_;
   vertex_halfedge_ = other.vertex_halfedge_;
@@ -154,6 +162,9 @@ std::vector<Halfedge> Mesh::boundary_loops() const {
 // --- allocation ---
 
 Vertex Mesh::new_vertex(const glm::dvec3& position) {
+#ifdef DGP_CHECKED
+  check_writable("Mesh::new_vertex");
+#endif
   const Index v = Index(vertex_halfedge_.size());
   vertex_halfedge_.push_back(kNoIndex);
   positions_.push_back(position);
@@ -164,6 +175,7 @@ Vertex Mesh::new_vertex(const glm::dvec3& position) {
 
 Halfedge Mesh::new_edge(Vertex from, Vertex to) {
 #ifdef DGP_CHECKED
+  check_writable("Mesh::new_edge");
   detail::check_argument(this, from, ElementKind::Vertex, "Mesh::new_edge", false);
   detail::check_argument(this, to, ElementKind::Vertex, "Mesh::new_edge", false);
 #endif
@@ -177,6 +189,9 @@ Halfedge Mesh::new_edge(Vertex from, Vertex to) {
 }
 
 Face Mesh::new_face() {
+#ifdef DGP_CHECKED
+  check_writable("Mesh::new_face");
+#endif
   const Index f = Index(face_halfedge_.size());
   face_halfedge_.push_back(kNoIndex);
   registries_[int(ElementKind::Face)].resize_all(face_halfedge_.size());
@@ -185,6 +200,9 @@ Face Mesh::new_face() {
 }
 
 void Mesh::reserve(std::size_t vertices, std::size_t edges, std::size_t faces) {
+#ifdef DGP_CHECKED
+  check_writable("Mesh::reserve");
+#endif
   vertex_halfedge_.reserve(vertices);
   positions_.reserve(vertices);
   halfedges_.reserve(2 * edges);
@@ -193,6 +211,9 @@ void Mesh::reserve(std::size_t vertices, std::size_t edges, std::size_t faces) {
 
 void Mesh::adopt_storage(std::vector<HalfedgeRecord> halfedges, std::vector<Index> vertex_halfedge,
                          std::vector<glm::dvec3> positions, std::vector<Index> face_halfedge) {
+#ifdef DGP_CHECKED
+  check_writable("Mesh::adopt_storage");
+#endif
   halfedges_ = std::move(halfedges);
   vertex_halfedge_ = std::move(vertex_halfedge);
   positions_ = std::move(positions);
@@ -205,6 +226,7 @@ void Mesh::adopt_storage(std::vector<HalfedgeRecord> halfedges, std::vector<Inde
 
 void Mesh::erase(Vertex v) {
 #ifdef DGP_CHECKED
+  check_writable("Mesh::erase");
   detail::check_argument(this, v, ElementKind::Vertex, "Mesh::erase", false);
 #endif
   notify_write(ElementKind::Vertex, v.index());
@@ -214,6 +236,7 @@ void Mesh::erase(Vertex v) {
 
 void Mesh::erase(Edge e) {
 #ifdef DGP_CHECKED
+  check_writable("Mesh::erase");
   detail::check_argument(this, e, ElementKind::Edge, "Mesh::erase", false);
 #endif
   for (Index h : {2 * e.index(), 2 * e.index() + 1}) {
@@ -225,6 +248,7 @@ void Mesh::erase(Edge e) {
 
 void Mesh::erase(Face f) {
 #ifdef DGP_CHECKED
+  check_writable("Mesh::erase");
   detail::check_argument(this, f, ElementKind::Face, "Mesh::erase", false);
 #endif
   notify_write(ElementKind::Face, f.index());
@@ -235,12 +259,18 @@ void Mesh::erase(Face f) {
 // --- raw restores (journal) ---
 
 void Mesh::restore_halfedge(Index h, const HalfedgeRecord& record) {
+#ifdef DGP_CHECKED
+  check_writable("Mesh::restore_halfedge");
+#endif
   const bool was = halfedges_[h].vertex == kErased, is = record.vertex == kErased;
   halfedges_[h] = record;
   if ((h & 1) == 0) erased_[2] += std::size_t(is) - std::size_t(was);
 }
 
 void Mesh::restore_vertex(Index v, Index halfedge, const glm::dvec3& position) {
+#ifdef DGP_CHECKED
+  check_writable("Mesh::restore_vertex");
+#endif
   const bool was = vertex_halfedge_[v] == kErased, is = halfedge == kErased;
   vertex_halfedge_[v] = halfedge;
   positions_[v] = position;
@@ -248,12 +278,18 @@ void Mesh::restore_vertex(Index v, Index halfedge, const glm::dvec3& position) {
 }
 
 void Mesh::restore_face(Index f, Index halfedge) {
+#ifdef DGP_CHECKED
+  check_writable("Mesh::restore_face");
+#endif
   const bool was = face_halfedge_[f] == kErased, is = halfedge == kErased;
   face_halfedge_[f] = halfedge;
   erased_[3] += std::size_t(is) - std::size_t(was);
 }
 
 void Mesh::restore_sizes(std::size_t vertices, std::size_t edges, std::size_t faces) {
+#ifdef DGP_CHECKED
+  check_writable("Mesh::restore_sizes");
+#endif
   // Only the slots removed by a shrink can change the erased counts: O(size change).
   for (std::size_t v = vertices; v < vertex_halfedge_.size(); ++v)
     erased_[0] -= vertex_halfedge_[v] == kErased;

@@ -11,7 +11,9 @@
 //   for (Vertex v : mesh.vertices())
 //     for (Vertex w : v.neighbors()) { ... }
 
+#include <atomic>
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -55,7 +57,22 @@ struct Remap {
 namespace detail {
 template <class H>
 class ElementRange;
-}
+
+// How many FreezeGuards hold a mesh. It belongs to the object, not to its value: a copy or
+// a move starts unfrozen, and assignment keeps the target's count.
+class FreezeCount {
+ public:
+  FreezeCount() = default;
+  FreezeCount(const FreezeCount&) noexcept {}
+  FreezeCount& operator=(const FreezeCount&) noexcept { return *this; }
+  bool any() const { return count_.load(std::memory_order_relaxed) != 0; }
+  void add() const { count_.fetch_add(1, std::memory_order_relaxed); }
+  void remove() const { count_.fetch_sub(1, std::memory_order_relaxed); }
+
+ private:
+  mutable std::atomic<std::uint32_t> count_{0};
+};
+}  // namespace detail
 using VertexRange = detail::ElementRange<Vertex>;
 using HalfedgeRange = detail::ElementRange<Halfedge>;
 using EdgeRange = detail::ElementRange<Edge>;
@@ -149,11 +166,19 @@ class Mesh {
   // in checked builds (DGP_CHECKED), where every handle use calls it.
   void check(const detail::Handle& h, ElementKind kind, const char* call) const;
 
+  // True while a FreezeGuard holds this mesh. In checked builds every write (the handle
+  // setters, allocation, erase, garbage_collection, reserve, the raw restores, copy
+  // assignment; not a move assignment, which cannot throw) then throws FrozenMesh naming the call; unchecked builds do not look.
+  bool is_frozen() const { return frozen_.any(); }
+  // Throws FrozenMesh "`call` on a frozen mesh" when frozen. \throw FrozenMesh [O(1)]
+  void check_writable(const char* call) const;
+
  private:
   friend class Vertex;
   friend class Halfedge;
   friend class Edge;
   friend class Face;
+  friend class FreezeGuard;
 
   void notify_write(ElementKind kind, Index i) {
     if (observer_) observer_->before_write(kind, i);
@@ -166,6 +191,24 @@ class Mesh {
   std::size_t erased_[4] = {0, 0, 0, 0};  // per ElementKind (halfedge entry unused)
   detail::AttributeRegistry registries_[4];
   MeshObserver* observer_ = nullptr;
+  detail::FreezeCount frozen_;
+};
+
+// Makes `mesh` read-only while it lives (see Mesh::is_frozen): held by whoever gives a mesh
+// to code that must only read it, e.g. the grader around the student's const queries and
+// the judge around the meshes it compares. Handles carry a non-const Mesh*, so a const
+// Mesh& alone does not stop `mesh.vertex(0).set_position(p)`; in checked builds this does.
+// Guards nest, and several threads may hold the same mesh.
+//   { FreezeGuard frozen(mesh); answer = track.closest_point_on_mesh(mesh, p); }
+class FreezeGuard {
+ public:
+  explicit FreezeGuard(const Mesh& mesh) : mesh_(mesh) { mesh_.frozen_.add(); }
+  ~FreezeGuard() { mesh_.frozen_.remove(); }
+  FreezeGuard(const FreezeGuard&) = delete;
+  FreezeGuard& operator=(const FreezeGuard&) = delete;
+
+ private:
+  const Mesh& mesh_;
 };
 
 }  // namespace dgp

@@ -10,6 +10,7 @@ namespace dgp {
 namespace detail {
 
 [[noreturn]] void throw_orbit_not_closed(Halfedge start, const char* what);
+[[noreturn]] void throw_frozen(const char* call);
 
 #ifdef DGP_CHECKED
 void check_handle(const Handle& h, ElementKind kind, const char* call);
@@ -18,9 +19,11 @@ void check_argument(const Mesh* mesh, const Handle& arg, ElementKind kind, const
 #define DGP_CHECK(kind, call) ::dgp::detail::check_handle(*this, kind, call)
 #define DGP_CHECK_ARG(arg, kind, call, null_ok) \
   ::dgp::detail::check_argument(mesh_, arg, kind, call, null_ok)
+#define DGP_CHECK_WRITABLE(call) mesh_->check_writable(call)
 #else
 #define DGP_CHECK(kind, call) ((void)0)
 #define DGP_CHECK_ARG(arg, kind, call, null_ok) ((void)0)
+#define DGP_CHECK_WRITABLE(call) ((void)0)
 #endif
 
 // Walks halfedges from `start` by Step until it returns to `start`, yielding Map(h) for
@@ -184,6 +187,7 @@ inline bool Halfedge::is_erased() const {
 }
 inline void Halfedge::set_next(Halfedge next) const {
   DGP_CHECK(kind, "Halfedge::set_next");
+  DGP_CHECK_WRITABLE("Halfedge::set_next");
   DGP_CHECK_ARG(next, kind, "Halfedge::set_next", false);
   mesh_->notify_write(kind, index_);
   mesh_->notify_write(kind, next.index_);
@@ -192,12 +196,14 @@ inline void Halfedge::set_next(Halfedge next) const {
 }
 inline void Halfedge::set_vertex(Vertex origin) const {
   DGP_CHECK(kind, "Halfedge::set_vertex");
+  DGP_CHECK_WRITABLE("Halfedge::set_vertex");
   DGP_CHECK_ARG(origin, ElementKind::Vertex, "Halfedge::set_vertex", false);
   mesh_->notify_write(kind, index_);
   mesh_->halfedges_[index_].vertex = origin.index();
 }
 inline void Halfedge::set_face(Face face) const {
   DGP_CHECK(kind, "Halfedge::set_face");
+  DGP_CHECK_WRITABLE("Halfedge::set_face");
   DGP_CHECK_ARG(face, ElementKind::Face, "Halfedge::set_face", true);
   mesh_->notify_write(kind, index_);
   mesh_->halfedges_[index_].face = face.is_null() ? kNoIndex : face.index();
@@ -229,12 +235,14 @@ inline VertexFaceRange Vertex::faces() const { return VertexFaceRange(halfedge()
 inline VertexEdgeRange Vertex::edges() const { return VertexEdgeRange(halfedge()); }
 inline void Vertex::set_halfedge(Halfedge h) const {
   DGP_CHECK(kind, "Vertex::set_halfedge");
+  DGP_CHECK_WRITABLE("Vertex::set_halfedge");
   DGP_CHECK_ARG(h, ElementKind::Halfedge, "Vertex::set_halfedge", true);
   mesh_->notify_write(kind, index_);
   mesh_->vertex_halfedge_[index_] = h.is_null() ? kNoIndex : h.index();
 }
 inline void Vertex::set_position(const glm::dvec3& p) const {
   DGP_CHECK(kind, "Vertex::set_position");
+  DGP_CHECK_WRITABLE("Vertex::set_position");
   mesh_->notify_write(kind, index_);
   mesh_->positions_[index_] = p;
 }
@@ -268,12 +276,16 @@ inline bool Face::is_triangle() const {
 }
 inline void Face::set_halfedge(Halfedge h) const {
   DGP_CHECK(kind, "Face::set_halfedge");
+  DGP_CHECK_WRITABLE("Face::set_halfedge");
   DGP_CHECK_ARG(h, ElementKind::Halfedge, "Face::set_halfedge", false);
   mesh_->notify_write(kind, index_);
   mesh_->face_halfedge_[index_] = h.index();
 }
 
 // --- Mesh ---
+inline void Mesh::check_writable(const char* call) const {
+  if (frozen_.any()) detail::throw_frozen(call);
+}
 inline VertexRange Mesh::vertices() { return VertexRange(this); }
 inline HalfedgeRange Mesh::halfedges() { return HalfedgeRange(this); }
 inline EdgeRange Mesh::edges() { return EdgeRange(this); }
