@@ -17,6 +17,14 @@ using namespace dgp;
 
 namespace {
 
+// What a student's query might do to the mesh it was given as const.
+void write_through_const(const Mesh& m) { m.vertex(0).set_position({9, 9, 9}); }
+
+}  // namespace
+
+#ifdef DGP_CHECKED
+
+namespace {
 // The raw arrays, to show that a refused write changed nothing.
 struct Raw {
   std::vector<HalfedgeRecord> halfedges;
@@ -32,13 +40,7 @@ Raw raw(const Mesh& m) {
   r.positions = m.positions();
   return r;
 }
-
-// What a student's query might do to the mesh it was given as const.
-void write_through_const(const Mesh& m) { m.vertex(0).set_position({9, 9, 9}); }
-
 }  // namespace
-
-#ifdef DGP_CHECKED
 
 TEST_CASE("a setter reached through a const Mesh& of a frozen mesh throws", "[freeze]") {
   Mesh mesh = icosphere(1);
