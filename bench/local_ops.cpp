@@ -110,14 +110,14 @@ struct OpRow {
   OursBatch ours;
   OmBatch openmesh;
 };
-constexpr OpRow kOps[] = {{"flip", flip_ours, flip_openmesh},
+constexpr OpRow kOpRows[] = {{"flip", flip_ours, flip_openmesh},
                           {"split", split_ours, split_openmesh},
                           {"collapse", collapse_ours, collapse_openmesh}};
 
 // Runs every batch once on copies: both sides must apply the same number of operations and
 // end with the same counts, and ours must be valid.
 std::string cross_check(const EdgeData& d) {
-  for (const OpRow& op : kOps) {
+  for (const OpRow& op : kOpRows) {
     Mesh ours = d.ours;
     OmMesh om = d.openmesh;
     const std::size_t a = op.ours(ours, d), b = op.openmesh(om, d);
@@ -300,7 +300,7 @@ void register_ops() {
   const char* spread = std::getenv("DGP_BENCH_SPREAD");
   for (const Size& s : kSizes) {
     if (is_spread(s) && !(spread && std::string(spread) == "1")) continue;
-    for (const OpRow& op : kOps) {
+    for (const OpRow& op : kOpRows) {
       const std::string name = s.name;
       add(std::string(op.task) + "/ours/" + name, s.iterations, [=](benchmark::State& st) {
         const EdgeData& d = edge_data(name, s.tri_grid, s.region, s.patch);
@@ -345,7 +345,7 @@ int count_batch(const std::string& spec) {
       make_room(work, d.faces.size());
       done = instrumented([&] { return triangulate_batch(work, d); }), batch = d.faces.size();
     }
-    for (const OpRow& op : kOps) {
+    for (const OpRow& op : kOpRows) {
       if (task != op.task) continue;
       const EdgeData& d = edge_data(s.name, s.tri_grid, s.region, s.patch);
       if (!d.error.empty()) return std::printf("%s\n", d.error.c_str()), 1;

@@ -21,7 +21,7 @@ using namespace dgp::test;
 namespace {
 
 enum class Op { Flip, Split, Collapse, Dissolve, Triangulate, CollapseFace, Extrude };
-constexpr int kOps = 7;
+constexpr int kOpCount = 7;
 
 long triangle_sides(Edge e) {
   long n = 0;
@@ -103,7 +103,7 @@ Op pick_op(const Sequence& s, const Mesh& m, std::size_t start, std::mt19937_64&
 std::vector<int> run_sequence(Mesh m, const Sequence& s) {
   std::mt19937_64 rng(s.seed);
   const std::size_t start = m.n_vertices();
-  std::vector<int> succeeded(kOps, 0);
+  std::vector<int> succeeded(kOpCount, 0);
   for (int step = 0; step < s.steps; ++step) {
     INFO("seed " << s.seed << ", step " << step);
     if (step % 100 == 99) m.garbage_collection();
@@ -156,7 +156,7 @@ TEST_CASE("random sequences of every operation, extra credit included", "[A1][ra
   std::uint64_t seed = 301;
   for (const Mesh& mesh : {icosphere(1), cube(), torus(6, 5), disk(2, 6)}) {
     const std::vector<int> ok = run_sequence(mesh, {seed++, 1500, weights});
-    for (int op = 0; op < kOps; ++op) CHECK(ok[op] > 0);
+    for (int op = 0; op < kOpCount; ++op) CHECK(ok[op] > 0);
   }
 }
 
