@@ -19,17 +19,23 @@ struct Targets {
   std::vector<glm::dvec3> edge;    // by old edge index
 };
 
-// Every new position, from the old mesh alone [O(V + E)].
+// Every new position, from the old mesh alone. One pass over the edges gives the edge
+// points and each vertex's neighbour sum and valence, then one over the vertices [O(V + E)].
 Targets loop_targets(Mesh& mesh, const LoopOptions& options) {
-  Targets targets{std::vector<glm::dvec3>(mesh.vertex_slots()),
+  const std::size_t vertices = mesh.vertex_slots();
+  Targets targets{std::vector<glm::dvec3>(vertices, glm::dvec3(0.0)),
                   std::vector<glm::dvec3>(mesh.edge_slots())};
+  std::vector<int> valence(vertices, 0);
   for (Edge e : mesh.edges()) {
     const Halfedge h = e.halfedge(), t = h.twin();
-    const glm::dvec3 ends = h.vertex().position() + t.vertex().position();
+    const Index a = h.vertex().index(), b = t.vertex().index();
+    const glm::dvec3 pa = mesh.vertex_position(a), pb = mesh.vertex_position(b);
+    targets.vertex[a] += pb, targets.vertex[b] += pa;  // neighbour sums for now
+    ++valence[a], ++valence[b];
     targets.edge[e.index()] =
-        e.is_boundary() ? 0.5 * ends
-                        : 0.375 * ends + 0.125 * (h.next().tip().position() +
-                                                  t.next().tip().position());
+        e.is_boundary() ? 0.5 * (pa + pb)
+                        : 0.375 * (pa + pb) + 0.125 * (h.next().tip().position() +
+                                                       t.next().tip().position());
   }
   for (Vertex v : mesh.vertices()) {
     glm::dvec3& target = targets.vertex[v.index()];
@@ -37,11 +43,9 @@ Targets loop_targets(Mesh& mesh, const LoopOptions& options) {
       target = options.fixed_boundary ? v.position() : subdivision::boundary_vertex_rule(v);
       continue;
     }
-    glm::dvec3 sum(0.0);
-    int n = 0;
-    for (Vertex w : v.neighbors()) sum += w.position(), ++n;
+    const int n = valence[v.index()];
     const double u = neighbour_weight(n, options.weights);
-    target = (1.0 - n * u) * v.position() + u * sum;
+    target = (1.0 - n * u) * v.position() + u * target;
   }
   return targets;
 }
@@ -51,51 +55,41 @@ Targets loop_targets(Mesh& mesh, const LoopOptions& options) {
 void loop_level(Ops& ops, const LoopOptions& options) {
   Mesh& mesh = ops.mesh();
   const Index old_vertices = Index(mesh.vertex_slots()), old_edges = Index(mesh.edge_slots());
+  const std::size_t old_faces = mesh.face_slots();
   const Targets targets = loop_targets(mesh, options);
-  mesh.reserve(old_vertices + old_edges, 2 * std::size_t(old_edges) + 3 * mesh.face_slots(),
-               4 * mesh.face_slots());
+  mesh.reserve(old_vertices + old_edges, 2 * std::size_t(old_edges) + 3 * old_faces, 4 * old_faces);
 
   ops.phase("split edges");
-  // For each new vertex (index old_vertices + k): the ends of the edge it split, and its
-  // target. A split adds exactly one vertex, so new vertices are numbered in split order.
-  struct Inserted {
-    Index a, b;
-    glm::dvec3 target;
-  };
-  std::vector<Inserted> inserted;
-  inserted.reserve(old_edges);
+  // The new edges to flip, found as each split makes them: from the new vertex m to an old
+  // vertex other than the two ends of the split edge. Later splits leave them alone.
+  std::vector<Edge> to_flip;
+  to_flip.reserve(3 * old_faces);
+  std::vector<glm::dvec3> edge_point;  // of new vertex old_vertices + k
+  edge_point.reserve(old_edges);
   for (Index i = 0; i < old_edges; ++i) {
     if (mesh.is_erased(ElementKind::Edge, i)) continue;
     const Edge e = mesh.edge(i);
-    const Index a = e.v0().index(), b = e.v1().index();
+    const Vertex a = e.v0(), b = e.v1();
     const auto m = ops.split(e);
-    if (!m || m->index() != old_vertices + inserted.size())
+    if (!m || m->index() != old_vertices + edge_point.size())
       throw Error("loop_subdivide: split_edge(" + to_string(e) +
                   (m ? ") did not append one vertex" : ") refused an edge of a triangle mesh"));
-    inserted.push_back({a, b, targets.edge[i]});
+    edge_point.push_back(targets.edge[i]);
+    for (Halfedge h : m->outgoing()) {
+      const Vertex w = h.tip();
+      if (w.index() < old_vertices && w != a && w != b) to_flip.push_back(h.edge());
+    }
   }
 
   ops.phase("flip new edges");
-  // Every edge from a new vertex to an old one that is not a half of the split edge. Flips
-  // add no edge and keep each edge's index, so one pass visits each edge once.
-  const Index all_edges = Index(mesh.edge_slots());
-  for (Index i = 0; i < all_edges; ++i) {
-    if (mesh.is_erased(ElementKind::Edge, i)) continue;
-    const Edge e = mesh.edge(i);
-    Index m = e.v0().index(), o = e.v1().index();
-    if ((m >= old_vertices) == (o >= old_vertices)) continue;  // old-old or new-new
-    if (m < old_vertices) std::swap(m, o);
-    const Inserted& split = inserted[m - old_vertices];
-    if (o == split.a || o == split.b) continue;
-    if (!ops.flip(e))
-      throw Error("loop_subdivide: flip_edge(" + to_string(e) + ") refused a new edge");
-  }
+  for (Edge e : to_flip)
+    if (!ops.flip(e)) throw Error("loop_subdivide: flip_edge(" + to_string(e) + ") refused a new edge");
 
   ops.phase("new positions");
   for (Index i = 0; i < old_vertices; ++i)
     if (!mesh.is_erased(ElementKind::Vertex, i)) ops.move(mesh.vertex(i), targets.vertex[i]);
-  for (std::size_t k = 0; k < inserted.size(); ++k)
-    ops.move(mesh.vertex(old_vertices + Index(k)), inserted[k].target);
+  for (std::size_t k = 0; k < edge_point.size(); ++k)
+    ops.move(mesh.vertex(old_vertices + Index(k)), edge_point[k]);
   ops.step("new positions");
 }
 
