@@ -7,7 +7,7 @@
 namespace dgp::student {
 
 // Turns every face into quads: face points at centroids, edge midpoints, old vertices
-// unchanged.
+// unchanged. The framework's ops.insert_vertex and ops.quadrangulate do the cutting (§5).
 void linear_subdivide([[maybe_unused]] Ops& ops,
                       [[maybe_unused]] const LinearSubdivisionOptions& options) {
   throw NotImplemented("linear_subdivide", "A2 §2");
