@@ -2,19 +2,21 @@
 // built from (Ops::insert_vertex, Ops::quadrangulate): element counts, positions computed
 // by hand, valid results, the refusals that leave the mesh untouched, and journals whose
 // steps replay.
+#include "assignment/subdivision.h"
+
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <limits>
-#include <cmath>
 #include <numbers>
 #include <string>
 #include <vector>
 
-#include <catch2/catch.hpp>
 #include <glm/geometric.hpp>
 
+#include <catch2/catch.hpp>
+
 #include "assignment/ops.h"
-#include "assignment/subdivision.h"
 #include "fixtures.h"
 #include "mesh/validate.h"
 
@@ -178,7 +180,8 @@ TEST_CASE("Loop positions by hand", "[subdivision][loop][positions]") {
       const Mesh before = tetrahedron();
       Mesh mesh = before;
       loop(mesh, {.weights = weights});
-      for (Index v = 0; v < 4; ++v) check_near(mesh.vertex(v).position(), before.vertex(v).position() / 4.0);
+      for (Index v = 0; v < 4; ++v)
+        check_near(mesh.vertex(v).position(), before.vertex(v).position() / 4.0);
       for (Edge e : before.edges()) {
         const Index a = e.v0().index(), b = e.v1().index();
         check_near(edge_point(mesh, 4, a, b),
@@ -202,13 +205,13 @@ TEST_CASE("Loop positions by hand", "[subdivision][loop][positions]") {
     Mesh mesh = triangle_strip();
     loop(mesh);
     check_near(mesh.vertex(b0).position(), {0.125, 0.125, 0.125});  // neighbours b1, t0
-    check_near(mesh.vertex(b1).position(), {1, 0, 0.75});            // neighbours b0, b2
+    check_near(mesh.vertex(b1).position(), {1, 0, 0.75});           // neighbours b0, b2
     check_near(mesh.vertex(t1).position(), {1, 1, 0});
     check_near(edge_point(mesh, 6, b0, b1), {0.5, 0, 0.5});
     // Interior edges: 3/8, 3/8 of the ends, 1/8, 1/8 of the opposite corners.
-    check_near(edge_point(mesh, 6, b0, t1), {0.5, 0.5, 0.125});   // opposite b1, t0
-    check_near(edge_point(mesh, 6, b1, t1), {1, 0.5, 0.375});     // opposite b0, t2
-    check_near(edge_point(mesh, 6, b1, t2), {1.5, 0.5, 0.375});   // opposite b2, t1
+    check_near(edge_point(mesh, 6, b0, t1), {0.5, 0.5, 0.125});  // opposite b1, t0
+    check_near(edge_point(mesh, 6, b1, t1), {1, 0.5, 0.375});    // opposite b0, t2
+    check_near(edge_point(mesh, 6, b1, t2), {1.5, 0.5, 0.375});  // opposite b2, t1
   }
   SECTION("fixed_boundary keeps the boundary vertices where they are") {
     Mesh mesh = triangle_strip();
@@ -277,7 +280,8 @@ TEST_CASE("Catmull-Clark and linear positions by hand", "[subdivision][catmull-c
       Mesh mesh = before;
       linear(mesh);
       const std::size_t old = before.n_vertices();
-      for (Index v = 0; v < old; ++v) CHECK(mesh.vertex(v).position() == before.vertex(v).position());
+      for (Index v = 0; v < old; ++v)
+        CHECK(mesh.vertex(v).position() == before.vertex(v).position());
       for (Edge e : before.edges())
         check_near(edge_point(mesh, old, e.v0().index(), e.v1().index()),
                    0.5 * (e.v0().position() + e.v1().position()));
@@ -362,7 +366,8 @@ TEST_CASE("bad input is refused before the mesh changes", "[subdivision][refusal
       CHECK_THROWS_WITH(track().loop_subdivide(ops, {.levels = levels}), Catch::Contains("levels"));
       CHECK_THROWS_WITH(track().catmull_clark_subdivide(ops, {.levels = levels}),
                         Catch::Contains("levels"));
-      CHECK_THROWS_WITH(track().linear_subdivide(ops, {.levels = levels}), Catch::Contains("levels"));
+      CHECK_THROWS_WITH(track().linear_subdivide(ops, {.levels = levels}),
+                        Catch::Contains("levels"));
       CHECK(identical(mesh, before));
     }
   }
@@ -381,7 +386,8 @@ TEST_CASE("each scheme in checked mode with a journal: phases, one position step
   const std::vector<std::string> quad_phases = {"insert edge points", "quadrangulate faces"};
   std::vector<std::string> cc_phases = quad_phases;
   cc_phases.push_back("new positions");
-  cases.push_back({"loop", test::jittered(disk(2, 5), 0.2, seed),
+  cases.push_back({"loop",
+                   test::jittered(disk(2, 5), 0.2, seed),
                    {"split edges", "flip new edges", "new positions"}});
   cases.push_back({"catmull_clark", test::jittered(uv_sphere(5, 3), 0.2, seed), cc_phases});
   cases.push_back({"linear", test::jittered(grid(2, 2, false), 0.2, seed), quad_phases});

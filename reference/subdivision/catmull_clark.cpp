@@ -19,8 +19,9 @@ Targets catmull_clark_targets(Mesh& mesh) {
     const Halfedge h = e.halfedge(), t = h.twin();
     const glm::dvec3 ends = h.vertex().position() + t.vertex().position();
     targets.edge[e.index()] =
-        e.is_boundary() ? 0.5 * ends
-                        : 0.25 * (ends + face_point[h.face().index()] + face_point[t.face().index()]);
+        e.is_boundary()
+            ? 0.5 * ends
+            : 0.25 * (ends + face_point[h.face().index()] + face_point[t.face().index()]);
   }
   for (Vertex v : mesh.vertices()) {
     if (v.is_boundary()) {

@@ -22,8 +22,8 @@ void require_in_range(const Options& options, const char* function) {
     if constexpr (std::is_same_v<T, int> || std::is_same_v<T, double>) {
       if (field < spec.min || field > spec.max)
         throw InvalidInput(std::string(function) + ": " + std::string(spec.name) + " = " +
-                           std::to_string(field) + " is outside " +
-                           std::to_string(int(spec.min)) + ".." + std::to_string(int(spec.max)));
+                           std::to_string(field) + " is outside " + std::to_string(int(spec.min)) +
+                           ".." + std::to_string(int(spec.max)));
     }
   });
 }

@@ -33,9 +33,9 @@ Targets loop_targets(Mesh& mesh, const LoopOptions& options) {
     targets.vertex[a] += pb, targets.vertex[b] += pa;  // neighbour sums for now
     ++valence[a], ++valence[b];
     targets.edge[e.index()] =
-        e.is_boundary() ? 0.5 * (pa + pb)
-                        : 0.375 * (pa + pb) + 0.125 * (h.next().tip().position() +
-                                                       t.next().tip().position());
+        e.is_boundary()
+            ? 0.5 * (pa + pb)
+            : 0.375 * (pa + pb) + 0.125 * (h.next().tip().position() + t.next().tip().position());
   }
   for (Vertex v : mesh.vertices()) {
     glm::dvec3& target = targets.vertex[v.index()];
@@ -83,7 +83,8 @@ void loop_level(Ops& ops, const LoopOptions& options) {
 
   ops.phase("flip new edges");
   for (Edge e : to_flip)
-    if (!ops.flip(e)) throw Error("loop_subdivide: flip_edge(" + to_string(e) + ") refused a new edge");
+    if (!ops.flip(e))
+      throw Error("loop_subdivide: flip_edge(" + to_string(e) + ") refused a new edge");
 
   ops.phase("new positions");
   for (Index i = 0; i < old_vertices; ++i)

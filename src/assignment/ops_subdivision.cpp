@@ -11,7 +11,8 @@ namespace {
 
 template <class H>
 void require_live(const Mesh& mesh, H x, const char* call) {
-  if (x.is_null()) throw InvalidHandle(std::string(call) + ": called with a null " + kind_name(H::kind));
+  if (x.is_null())
+    throw InvalidHandle(std::string(call) + ": called with a null " + kind_name(H::kind));
   if (x.mesh() != &mesh)
     throw InvalidHandle(std::string(call) + ": " + to_string(x) + " belongs to another mesh");
   mesh.check(x, H::kind, call);
