@@ -504,3 +504,23 @@ TEST_CASE("quadrangulate: n quads around the centroid of the old corners",
     CHECK_THROWS_AS(ops.quadrangulate(Face()), InvalidHandle);
   }
 }
+
+TEST_CASE("each scheme skips erased elements a mesh still holds", "[subdivision][garbage]") {
+  Mesh base = icosphere(1);
+  base.erase(base.new_vertex({2, 0, 0}));  // an erased slot among the vertices
+  REQUIRE(base.has_garbage());
+  const Counts before = counts(base);
+  for (int scheme = 0; scheme < 3; ++scheme) {
+    INFO("scheme " << scheme << " (0 linear, 1 Catmull-Clark, 2 Loop)");
+    Mesh mesh = base;
+    if (scheme == 0) linear(mesh);
+    if (scheme == 1) catmull_clark(mesh);
+    if (scheme == 2) loop(mesh);
+    CHECK(validate(mesh).ok());
+    const Counts expected =
+        scheme == 2
+            ? Counts{before.v + before.e, 2 * before.e + 3 * before.f, 4 * before.f}
+            : Counts{before.v + before.e + before.f, 2 * before.e + 3 * before.f, 3 * before.f};
+    CHECK(counts(mesh) == expected);
+  }
+}
