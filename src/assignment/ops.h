@@ -78,7 +78,7 @@ class Ops {
   // starting with an old corner at f.halfedge().vertex() (what insert_vertex on each of its
   // edges leaves), becomes n quads (old corner, inserted, centre, inserted) around a new
   // centre vertex at the centroid of the n old corners, returned: V+1, E+n, F+(n-1).
-  // Odd degree or degree < 6 (an edge not split) is refused with InvalidInput.
+  // Odd degree or degree < 6 (an edge not split) is bad input (InvalidInput).
   Vertex quadrangulate(Face f, std::string_view why = {});
 
   // Moves v to p, a direct write: the moves since the last step are closed into one step
