@@ -122,7 +122,7 @@ std::string effective_options(const FunctionInfo& info, const std::vector<std::s
     std::string value = option.default_value;
     for (const std::string& setting : settings) {
       const auto [key, given] = split_assignment(setting);
-      if (key == option.spec.name) value = given;
+      if (key == option.spec.name) value = canonical_value(option.spec, given);
     }
     text += (text.empty() ? "" : " ") + std::string(option.spec.name) + "=" + value;
   }

@@ -226,5 +226,31 @@ dgp_cli_test("run on the student stubs" CODE 1
              ARGS run catmull_clark_subdivide ${nef} --track student -o ${work}/stub.off
              STDERR_LINES 1 STDERR "^dgp: error: catmull_clark_subdivide is not implemented yet \\(handout A2 §3\\)
 $")
+if(TARGET dgp_reference)  # the reference schemes: results, and the meshes they refuse
+  dgp_cli_test("run loop_subdivide" CODE 0
+               ARGS run loop_subdivide ${nef} --track reference --set levels=2 --set weights=loop
+               -o ${work}/loop2.off
+               STDOUT "^loop_subdivide levels=2 weights=loop fixed_boundary=false: 299 vertices, 860 edges, 562 faces -> 4565 vertices, 13556 edges, 8992 faces -> ")
+  dgp_cli_test("subdivide catmull-clark --levels" CODE 0
+               ARGS subdivide catmull-clark scenes/double-torus-example.off --track reference
+               --levels 1 --checked -o ${work}/cc.obj
+               STDOUT "^catmull_clark_subdivide levels=1: ")
+  dgp_cli_test("subdivide linear, a canonical setting" CODE 0
+               ARGS subdivide linear ${nef} --track reference --set levels=01 -o ${work}/linear.ply
+               STDOUT "^linear_subdivide levels=1: 299 vertices, 860 edges, 562 faces -> 1721 vertices, ")
+  dgp_cli_test("run loop on the reference's split and flip" CODE 1
+               ARGS run loop_subdivide ${nef} --track student --ops-track reference -o ${work}/x.off
+               STDERR_LINES 1 STDERR "loop_subdivide is not implemented yet")
+  dgp_cli_test("run the reference's loop on the student's split" CODE 1
+               ARGS run loop_subdivide ${nef} --track reference --ops-track student -o ${work}/x.off
+               STDERR_LINES 1 STDERR "split_edge is not implemented yet \\(handout A1 §3\\)")
+  dgp_cli_test("run loop refuses a quad mesh" CODE 2
+               ARGS run loop_subdivide scenes/double-torus-example.off --track reference -o ${work}/x.off
+               STDERR_LINES 1 STDERR "loop_subdivide: f[0-9]+ has [0-9]+ corners; Loop subdivision takes triangle meshes only")
+  dgp_cli_test("run loop refuses an isolated vertex" CODE 2
+               ARGS run loop_subdivide ${bad}/isolated.obj --track reference -o ${work}/x.off
+               STDERR_LINES 1 STDERR "isolated")
+  set(reference_cases "^2|subdivide|loop|@WORK@/cube.off|-o|@OUT@|--track|reference^2|run|loop_subdivide|tests/data/bad/isolated.obj|-o|@OUT@|--track|reference^2|run|catmull_clark_subdivide|tests/data/bad/empty.off|-o|@OUT@|--track|reference^1|subdivide|loop|@WORK@/ico.off|-o|@OUT@|--track|reference|--ops-track|student")
+endif()
 dgp_cli_script("run writes no OUT on failure" run_no_output.cmake -DWORK=${work}/run
-               "-DCASES=2|run|loop_subdivide|@WORK@/ico.off|-o|@OUT@|--set|levels=7^2|subdivide|loop|@WORK@/ico.off|-o|@OUT@|--levels|-1^2|run|nope|@WORK@/ico.off|-o|@OUT@^2|run|loop_subdivide|@WORK@/missing.off|-o|@OUT@^1|run|loop_subdivide|@WORK@/ico.off|-o|@OUT@|--track|student^1|subdivide|linear|@WORK@/cube.off|-o|@OUT@|--track|student^1|run|loop_subdivide|tests/data/bad/nonmanifold.obj|-o|@OUT@")
+               "-DCASES=2|run|loop_subdivide|@WORK@/ico.off|-o|@OUT@|--set|levels=7^2|subdivide|loop|@WORK@/ico.off|-o|@OUT@|--levels|-1^2|run|nope|@WORK@/ico.off|-o|@OUT@^2|run|loop_subdivide|@WORK@/missing.off|-o|@OUT@^1|run|loop_subdivide|@WORK@/ico.off|-o|@OUT@|--track|student^1|subdivide|linear|@WORK@/cube.off|-o|@OUT@|--track|student^1|run|loop_subdivide|tests/data/bad/nonmanifold.obj|-o|@OUT@${reference_cases}")
