@@ -243,6 +243,23 @@ TEST_CASE("pixels: side by side, student and reference, divergence marked", "[vi
   CHECK(right > 5000);
 }
 
+TEST_CASE("pixels: side by side runs an A2 scheme on both tracks", "[viewer]") {
+  const ScratchDir dir;
+  // The student's stub on the reference's local operations ends at once; the reference's
+  // Loop runs its phases, so the two diverge at the first step.
+  REQUIRE(run_view(dir, kGrid + "compare loop_subdivide levels=1 weights=loop ops_track=reference\n"
+                                "wait\nexpect_divergence 1\nexpect_status threw\n"
+                                "expect_message handout A2 §4\nscreenshot both.png\n") == 0);
+  const Image image = load(dir / "both.png");
+  std::size_t left = 0, right = 0;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x)
+      (x < image.width / 2 ? left : right) += !image.is(x, y, 255, 255, 255);
+  }
+  CHECK(left > 5000);
+  CHECK(right > 5000);
+}
+
 #ifdef DGP
 // What the feedback of a failed graded test tells a student to do: `dgp replay ID --view`
 // opens the scene it writes, which replays the test's operations and stops before the

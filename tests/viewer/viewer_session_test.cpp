@@ -180,3 +180,56 @@ TEST_CASE("side by side: the first step where two runs differ", "[viewer]") {
   REQUIRE(at);
   CHECK(*at >= 1);
 }
+
+TEST_CASE("A2 in the viewer: Up/Down jump between a level's phases", "[viewer][A2]") {
+  Session s{icosphere(0)};
+  RunRequest r = request("loop_subdivide", reference_track());
+  set_parameter(r.parameters, "levels", "1");
+  s.start_run(r);
+  REQUIRE(s.run()->wait(30));
+  s.poll_run();
+  REQUIRE(s.run()->outcome().status == RunStatus::Finished);
+  s.seek(s.steps());
+  CHECK(s.mesh().n_vertices() == 42);
+  s.seek(0);
+  const auto phase_label = [&] { return s.current() ? s.current()->label : std::string(); };
+  REQUIRE(s.next(StepKind::Phase));
+  CHECK(phase_label() == "split edges");
+  const std::size_t splits = s.cursor();
+  REQUIRE(s.next(StepKind::Phase));
+  CHECK(phase_label() == "flip new edges");
+  CHECK(s.cursor() == splits + 30 + 1);  // one step per split edge, then the marker
+  REQUIRE(s.next(StepKind::Phase));
+  CHECK(phase_label() == "new positions");
+  s.step(1);
+  CHECK_THAT(s.step_label(), Catch::Contains("new positions"));
+  REQUIRE(s.previous(StepKind::Phase));
+  CHECK(phase_label() == "new positions");  // the marker itself
+  REQUIRE(s.previous(StepKind::Phase));
+  CHECK(phase_label() == "flip new edges");
+}
+
+TEST_CASE("A2 side by side: the same scheme matches, another track diverges", "[viewer][A2]") {
+  RunRequest r = request("catmull_clark_subdivide", reference_track());
+  Session a{cube()}, b{cube()};
+  a.start_run(r);
+  b.start_run(r);
+  REQUIRE(a.run()->wait(30));
+  REQUIRE(b.run()->wait(30));
+  a.seek(a.steps()), b.seek(b.steps());
+  std::size_t checked = 0;
+  CHECK_FALSE(first_divergence(a, b, checked));
+  CHECK(checked == a.steps());
+  CHECK(a.mesh().n_vertices() == 26);
+  // The student's stub on the reference's local operations: ends at once, so diverges at 1.
+  Session c{cube()};
+  RunRequest stub = r;
+  stub.track = &student_track();
+  stub.ops_track = &reference_track();
+  c.start_run(stub);
+  REQUIRE(c.run()->wait(30));
+  c.poll_run();
+  CHECK_THAT(c.message().text, Catch::Contains("handout A2 §3"));
+  checked = 0;
+  CHECK(first_divergence(a, c, checked) == std::optional<std::size_t>(1));
+}
