@@ -260,6 +260,18 @@ TEST_CASE("pixels: side by side runs an A2 scheme on both tracks", "[viewer]") {
   CHECK(right > 5000);
 }
 
+TEST_CASE("pixels: the run panel draws an algorithm's schema", "[viewer]") {
+  const ScratchDir dir;
+  // Loop's options are a whole number, a choice and a yes/no: each its own widget.
+  std::ofstream(dir / "loop.json")
+      << R"({"primitive": "icosphere 1", "algorithm": {"name": "loop_subdivide",
+            "parameters": {"levels": 2, "weights": "loop", "fixed_boundary": true},
+            "track": "reference", "ops_track": "reference"}})";
+  REQUIRE(run_view(dir, "size 640 480\nscene " + (dir / "loop.json").string() +
+                            "\nscreenshot view.png\nscreenshot_ui panels.png\n") == 0);
+  CHECK(load(dir / "view.png").rgba != load(dir / "panels.png").rgba);
+}
+
 #ifdef DGP
 // What the feedback of a failed graded test tells a student to do: `dgp replay ID --view`
 // opens the scene it writes, which replays the test's operations and stops before the
