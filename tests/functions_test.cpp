@@ -1,9 +1,10 @@
 // The descriptor table (functions.h): one entry per function of the list, each with what
 // its type says (the element of a local operation, an algorithm's options and entry
 // point), and lookups that name the known functions when a name is wrong.
+#include "assignment/functions.h"
+
 #include <catch2/catch.hpp>
 
-#include "assignment/functions.h"
 #include "assignment/ops.h"
 #include "mesh/primitives.h"
 
@@ -26,9 +27,9 @@ void record_loop(Ops&, const LoopOptions& options) { received = options; }
 
 TEST_CASE("the table has every function of the list, in order, with its kind", "[functions]") {
   using Names = std::vector<std::string_view>;
-  CHECK(names_of(FunctionKind::LocalOperation) ==
-        Names{"flip_edge", "split_edge", "collapse_edge", "triangulate_face", "collapse_face",
-              "dissolve_edge", "extrude_face"});
+  CHECK(names_of(FunctionKind::LocalOperation) == Names{"flip_edge", "split_edge", "collapse_edge",
+                                                        "triangulate_face", "collapse_face",
+                                                        "dissolve_edge", "extrude_face"});
   CHECK(names_of(FunctionKind::Algorithm) ==
         Names{"linear_subdivide", "catmull_clark_subdivide", "loop_subdivide"});
   CHECK(names_of(FunctionKind::Query).size() == 5);
@@ -68,9 +69,9 @@ TEST_CASE("a descriptor carries its section, its part and what its type says", "
 
 TEST_CASE("an unknown name is refused with the known ones", "[functions]") {
   CHECK_THROWS_AS(assignment_function("loop"), InvalidInput);
-  CHECK_THROWS_WITH(assignment_function("loop"),
-                    Catch::Contains("'loop'") && Catch::Contains("loop_subdivide") &&
-                        Catch::Contains("flip_edge"));
+  CHECK_THROWS_WITH(assignment_function("loop"), Catch::Contains("'loop'") &&
+                                                     Catch::Contains("loop_subdivide") &&
+                                                     Catch::Contains("flip_edge"));
   CHECK_THROWS_WITH(local_operation("loop_subdivide"),
                     Catch::Contains("flip") && Catch::Contains("collapse_face"));
 }

@@ -25,7 +25,8 @@ std::optional<ElementRef> as_ref(const std::optional<Result>& result) {
 // The typed call of each local operation, written out here independently of the list.
 Typed typed(std::string_view name) {
   if (name == "flip_edge") return [](Ops& o, Index i) { return as_ref(o.flip(o.mesh().edge(i))); };
-  if (name == "split_edge") return [](Ops& o, Index i) { return as_ref(o.split(o.mesh().edge(i))); };
+  if (name == "split_edge")
+    return [](Ops& o, Index i) { return as_ref(o.split(o.mesh().edge(i))); };
   if (name == "collapse_edge")
     return [](Ops& o, Index i) { return as_ref(o.collapse(o.mesh().edge(i))); };
   if (name == "triangulate_face")

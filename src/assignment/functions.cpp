@@ -53,7 +53,8 @@ const std::vector<FunctionInfo>& table() {
 
 std::string all_names() {
   std::string names;
-  for (const FunctionInfo& info : table()) names += (names.empty() ? "" : ", ") + std::string(info.name);
+  for (const FunctionInfo& info : table())
+    names += (names.empty() ? "" : ", ") + std::string(info.name);
   return names;
 }
 
@@ -98,7 +99,8 @@ void check_settings(const FunctionInfo& info, std::span<const std::string> setti
                                      [&](const OptionInfo& o) { return o.spec.name == key; });
     if (option == schema.end()) {
       std::string known;
-      for (const OptionInfo& o : schema) known += (known.empty() ? "" : ", ") + std::string(o.spec.name);
+      for (const OptionInfo& o : schema)
+        known += (known.empty() ? "" : ", ") + std::string(o.spec.name);
       throw InvalidInput("unknown option '" + std::string(key) + "' (options: " + known + ")");
     }
     canonical_value(option->spec, value);
@@ -117,7 +119,8 @@ std::string_view short_name(const FunctionInfo& info) {
 
 const FunctionInfo& local_operation(std::string_view name) {
   for (const FunctionInfo& info : table())
-    if (info.kind == FunctionKind::LocalOperation && (info.name == name || short_name(info) == name))
+    if (info.kind == FunctionKind::LocalOperation &&
+        (info.name == name || short_name(info) == name))
       return info;
   std::string names;
   for (const FunctionInfo& info : table())

@@ -20,10 +20,10 @@ enum class FunctionKind { LocalOperation, Algorithm, Query };
 std::string_view to_string(FunctionKind kind);  // "local operation", "algorithm", "query"
 
 struct FunctionInfo {
-  std::string_view name;     // "loop_subdivide"
+  std::string_view name;  // "loop_subdivide"
   FunctionKind kind;
-  std::string_view section;  // "A2 §4"; part() = "A2"
-  std::string_view element;  // "edge" | "face" for local operations, "" otherwise
+  std::string_view section;              // "A2 §4"; part() = "A2"
+  std::string_view element;              // "edge" | "face" for local operations, "" otherwise
   std::vector<OptionInfo> (*options)();  // algorithms only, else nullptr
   // Algorithms only, else nullptr: runs `track`'s function on ops with the "key=value"
   // settings applied to the defaults. \throw InvalidInput for a bad setting (before the
@@ -54,10 +54,10 @@ const FunctionInfo& local_operation(std::string_view name);
 // The list's name of a Track member: function_name<&Track::flip_edge> is "flip_edge".
 template <auto member>
 struct FunctionName;
-#define DGP_FUNCTION_NAME_(Type, function, ...)         \
-  template <>                                           \
-  struct FunctionName<&Track::function> {               \
-    static constexpr const char* value = #function;     \
+#define DGP_FUNCTION_NAME_(Type, function, ...)     \
+  template <>                                       \
+  struct FunctionName<&Track::function> {           \
+    static constexpr const char* value = #function; \
   };
 DGP_ASSIGNMENT_FUNCTIONS(DGP_FUNCTION_NAME_)
 #undef DGP_FUNCTION_NAME_

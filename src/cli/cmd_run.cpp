@@ -41,7 +41,8 @@ struct RunArgs {
 std::string algorithm_names() {
   std::string names;
   for (const FunctionInfo& info : assignment_functions())
-    if (info.kind == FunctionKind::Algorithm) names += (names.empty() ? "" : ", ") + std::string(info.name);
+    if (info.kind == FunctionKind::Algorithm)
+      names += (names.empty() ? "" : ", ") + std::string(info.name);
   return names;
 }
 
@@ -86,11 +87,13 @@ std::string allowed_values(const OptionSpec& spec) {
   switch (spec.type) {
     case OptionType::Int:
     case OptionType::Double:
-      return options_detail::format_double(spec.min) + ".." + options_detail::format_double(spec.max);
+      return options_detail::format_double(spec.min) + ".." +
+             options_detail::format_double(spec.max);
     case OptionType::Bool: return "true|false";
     case OptionType::Enum: {
       std::string choices;
-      for (std::string_view choice : spec.choices) choices += (choices.empty() ? "" : "|") + std::string(choice);
+      for (std::string_view choice : spec.choices)
+        choices += (choices.empty() ? "" : "|") + std::string(choice);
       return choices;
     }
   }
@@ -103,7 +106,8 @@ std::string describe_options(const FunctionInfo& info, std::string_view title) {
   for (const OptionInfo& option : info.options()) {
     std::string key = std::string(option.spec.name) + "=" + allowed_values(option.spec);
     key.resize(std::max<std::size_t>(key.size() + 2, 28), ' ');
-    text += "    " + key + std::string(option.spec.help) + " (default " + option.default_value + ")\n";
+    text +=
+        "    " + key + std::string(option.spec.help) + " (default " + option.default_value + ")\n";
   }
   return text;
 }
@@ -167,13 +171,15 @@ int run_algorithm(const RunArgs& args) {
     print_error(error.what());
     return kInvalid;
   } catch (const OpsStopped& error) {
-    print_error(args.file + ": " + std::string(info.name) + " stopped: " + error.what() + not_written(args));
+    print_error(args.file + ": " + std::string(info.name) + " stopped: " + error.what() +
+                not_written(args));
     return kInvalid;
   } catch (const InvalidInput& error) {  // a mesh the algorithm refuses: exit 2
     const std::string what = error.what();
     throw InvalidInput(what.starts_with(info.name) ? what : std::string(info.name) + ": " + what);
   } catch (const std::exception& error) {
-    print_error(args.file + ": " + std::string(info.name) + " threw: " + error.what() + not_written(args));
+    print_error(args.file + ": " + std::string(info.name) + " threw: " + error.what() +
+                not_written(args));
     return kInvalid;
   }
   if (const ValidationReport report = validate(mesh); !report.ok()) {
@@ -203,12 +209,14 @@ void add_common_options(CLI::App* sub, RunArgs& args) {
   sub->add_option("-o,--out", args.out, "output mesh file, written only on success")->required();
   sub->add_option("--set", args.settings, "an option of the algorithm, key=value (repeatable)")
       ->allow_extra_args(false);
-  sub->add_option("--track", args.track, "student or reference: whose algorithm runs (default: the build's)")
+  sub->add_option("--track", args.track,
+                  "student or reference: whose algorithm runs (default: the build's)")
       ->check(CLI::IsMember({"student", "reference"}));
   sub->add_option("--ops-track", args.ops_track,
                   "student or reference: whose local operations it calls (default: --track)")
       ->check(CLI::IsMember({"student", "reference"}));
-  sub->add_flag("--checked", args.checked, "validate the neighbourhood after every local operation");
+  sub->add_flag("--checked", args.checked,
+                "validate the neighbourhood after every local operation");
 }
 
 const char* kExitStatus =
@@ -249,10 +257,12 @@ Command add_subdivide_command(CLI::App& app) {
   for (const std::string& name : scheme_names()) schemes += (schemes.empty() ? "" : ", ") + name;
   sub->add_option("SCHEME", *scheme, schemes)->required()->check(CLI::IsMember(scheme_names()));
   add_common_options(sub, *args);
-  CLI::Option* levels = sub->add_option("--levels", args->levels, "how many levels (--set levels=N)");
+  CLI::Option* levels =
+      sub->add_option("--levels", args->levels, "how many levels (--set levels=N)");
   std::string help = "Schemes and their options (--set key=value):\n";
   for (const FunctionInfo& info : assignment_functions())
-    if (is_subdivision(info)) help += describe_options(info, scheme_of(info.name) + " = " + std::string(info.name));
+    if (is_subdivision(info))
+      help += describe_options(info, scheme_of(info.name) + " = " + std::string(info.name));
   sub->footer(help + "\n" + kExitStatus);
   return {sub, [args, scheme, levels] {
             args->has_levels = levels->count() > 0;

@@ -11,9 +11,9 @@
 namespace dgp::viewer {
 namespace {
 
-#define DGP_RANDOM_OPS_OPTIONS(X)                                    \
-  X(int, count, 500, 1, 1000000, "operations attempted")             \
-  X(int, seed, 1, 0, 1000000000, "random seed")                      \
+#define DGP_RANDOM_OPS_OPTIONS(X)                        \
+  X(int, count, 500, 1, 1000000, "operations attempted") \
+  X(int, seed, 1, 0, 1000000000, "random seed")          \
   X(int, per_iteration, 50, 1, 1000000, "operations per iteration marker")
 DGP_OPTIONS(RandomOpsOptions, DGP_RANDOM_OPS_OPTIONS)
 
@@ -83,8 +83,11 @@ void throws_after(Ops& ops, const ThrowsAfterOptions& o) {
 template <class Options>
 Algorithm own(std::string name, std::string description, bool deterministic, bool test_only,
               void (*function)(Ops&, const Options&)) {
-  return {std::move(name), std::move(description), parameters_of(options_schema<Options>()),
-          deterministic, test_only,
+  return {std::move(name),
+          std::move(description),
+          parameters_of(options_schema<Options>()),
+          deterministic,
+          test_only,
           [function](const Track&, Ops& ops, std::span<const std::string> settings) {
             function(ops, make_options<Options>(settings));
           }};
@@ -93,18 +96,18 @@ Algorithm own(std::string name, std::string description, bool deterministic, boo
 std::vector<Algorithm> make_algorithms() {
   std::vector<Algorithm> list;
   list.push_back(own("random_local_operations",
-                     "Random flips (40%), splits (30%) and collapses (30%) of random edges.",
-                     true, false, &random_local_operations));
+                     "Random flips (40%), splits (30%) and collapses (30%) of random edges.", true,
+                     false, &random_local_operations));
   for (const FunctionInfo& info : assignment_functions()) {
     if (info.kind != FunctionKind::Algorithm) continue;
-    list.push_back({std::string(info.name),
-                    "Handout " + std::string(info.section) + ".",
+    list.push_back({std::string(info.name), "Handout " + std::string(info.section) + ".",
                     parameters_of(info.options()), true, false,
                     [&info](const Track& track, Ops& ops, std::span<const std::string> settings) {
                       info.run(track, ops, settings);
                     }});
   }
-  list.push_back(own("never_ends", "Test: flips forever until cancelled.", false, true, &never_ends));
+  list.push_back(
+      own("never_ends", "Test: flips forever until cancelled.", false, true, &never_ends));
   list.push_back(own("throws_after", "Test: flips, then throws.", true, true, &throws_after));
   return list;
 }
@@ -150,9 +153,10 @@ void set_parameter(Parameters& parameters, std::string_view name, std::string_vi
     return;
   }
   std::string known;
-  for (const Parameter& p : parameters) known += (known.empty() ? "" : ", ") + std::string(p.name());
-  throw InvalidInput("unknown parameter '" + std::string(name) + "' (parameters: " +
-                     (known.empty() ? "none" : known) + ")");
+  for (const Parameter& p : parameters)
+    known += (known.empty() ? "" : ", ") + std::string(p.name());
+  throw InvalidInput("unknown parameter '" + std::string(name) +
+                     "' (parameters: " + (known.empty() ? "none" : known) + ")");
 }
 
 }  // namespace dgp::viewer
