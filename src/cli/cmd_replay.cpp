@@ -64,14 +64,13 @@ constexpr const char* kViewer = nullptr;
 // Returns the scene's path.
 std::string write_failing_step(const grader::TestCase& test, const grader::Task& task,
                                const Mesh& input, std::size_t failing, const fs::path& dir) {
-  grader::Task prefix = task;
-  prefix.operations.resize(failing);
   Mesh before = input;
-  grader::execute_task(prefix, before);
+  grader::execute_task(grader::first_operations(task, failing), before);
   const std::string before_path = (dir / (test.id + ".before.obj")).string();
   write_mesh(before, before_path);
   std::cout << "failing operation #" << failing + 1 << ": "
-            << grader::describe(task.operations[failing]) << "\nthe mesh just before it: "
+            << grader::describe(grader::local_ops_task(task).operations[failing])
+            << "\nthe mesh just before it: "
             << before_path << '\n';
   const nlohmann::json scene = {
       {"mesh", test.id + ".input.obj"},
@@ -89,7 +88,7 @@ grader::TestCase find_test(const std::string& id) {
   throw InvalidInput("no graded test '" + id + "' (run 'dgp grade --list' for the ids)");
 }
 
-void print_outcomes(const grader::Expected& expected, const grader::RunResult& result) {
+void print_outcomes(const grader::Expected& expected, const grader::LocalOpsResult& result) {
   const std::size_t n = result.outcomes.size();
   std::cout << "ran " << n << " of " << expected.operations.size() << " operations";
   std::size_t refused = 0;
@@ -104,15 +103,17 @@ void print_outcomes(const grader::Expected& expected, const grader::RunResult& r
 // A6: the test's queries answered by the track in this process, judged like the grader.
 int replay_queries(const grader::TestCase& test, const Mesh& input, const std::string& input_path,
                    const ReplayArgs& args) {
-  grader::Task task = grader::make_task(test, input, {}, args.track);
-  task.queries = test.make_queries(input, test.seed);
+  const grader::QueriesTask payload{grader::query_spec(test).make_queries(input, test.seed)};
+  grader::Task task = grader::make_task(test, args.track);
+  grader::set_queries_task(task, payload);
   grader::write_task(task, fs::path(args.out) / "task.json");
   Mesh mesh = input;
-  const grader::RunResult result = grader::execute_task(task, mesh);
+  const grader::QueriesResult result =
+      grader::queries_result(grader::execute_task(task, mesh), payload.queries.size());
   std::cout << test.id << ": " << test.title << "\nseed " << test.seed << "\ninput: " << input_path
-            << "\nanswered " << result.answers.size() << " of " << task.queries.size()
+            << "\nanswered " << result.answers.size() << " of " << payload.queries.size()
             << " queries\n";
-  const grader::Verdict verdict = grader::judge_queries(test, input, task.queries, result);
+  const grader::Verdict verdict = grader::judge_queries(test, input, payload.queries, result);
   std::cout << (verdict.passed ? "passed" : "FAILED: " + terminal_safe(verdict.reason)) << '\n';
   if (!verdict.passed) std::cout << terminal_safe_block(verdict.details, "");
   if (args.view) open_viewer(input_path);
@@ -126,7 +127,7 @@ int run_replay(const ReplayArgs& args) {
   const std::string input_path = (dir / (test.id + ".input.obj")).string();
   write_mesh(grader::make_input(test), input_path);
   const Mesh input = read_mesh(input_path).mesh;
-  if (test.make_queries) return replay_queries(test, input, input_path, args);
+  if (grader::is_query_test(test)) return replay_queries(test, input, input_path, args);
   const bool from_files = args.expected_files || !grader::reference_available();
   const grader::Expected expected =
       from_files ? grader::load_expected(test, input, grader::default_expected_dir())
@@ -135,7 +136,7 @@ int run_replay(const ReplayArgs& args) {
   const grader::Task task = grader::make_task(test, input, expected.operations, args.track);
   grader::write_task(task, dir / "task.json");
   Mesh yours = input;
-  const grader::RunResult result = grader::execute_task(task, yours);
+  const grader::LocalOpsResult result = grader::execute_local_ops(task, yours);
   std::cout << test.id << ": " << test.title << "\nseed " << test.seed << "\ninput: " << input_path
             << '\n';
   print_outcomes(expected, result);
@@ -145,7 +146,7 @@ int run_replay(const ReplayArgs& args) {
   std::string view_path = input_path;
   if (!verdict.passed) {
     std::cout << terminal_safe_block(verdict.details, "");
-    if (!task.operations.empty())
+    if (!expected.operations.empty())
       view_path = write_failing_step(test, task, input,
                                      grader::failing_operation(test, task, input, expected, result), dir);
   }

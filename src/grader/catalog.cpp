@@ -4,6 +4,7 @@
 #include <mutex>
 #include <set>
 
+#include "grader/parts/parts.h"
 #include "mesh/errors.h"
 
 namespace dgp::grader {
@@ -38,20 +39,15 @@ bool has_hidden_tests() {
 #endif
 }
 
-// Weak default: a build without reference/grading has no hidden tests.
-#ifndef DGP_HAVE_HIDDEN_TESTS
-void add_a1_hidden_tests(std::vector<TestCase>&) {}
-#endif
-#ifndef DGP_HAVE_A6_HIDDEN_TESTS
-void add_a6_hidden_tests(std::vector<TestCase>&) {}
-#endif
-
 std::vector<TestCase> catalog() {
   std::vector<TestCase> tests;
-  add_a1_tests(tests);
-  add_a1_hidden_tests(tests);
-  add_a6_tests(tests);
-  add_a6_hidden_tests(tests);
+#ifdef DGP_HAVE_HIDDEN_TESTS
+#define DGP_ADD_PART_TESTS(P) add_##P##_tests(tests), add_##P##_hidden_tests(tests);
+#else
+#define DGP_ADD_PART_TESTS(P) add_##P##_tests(tests);
+#endif
+  DGP_GRADER_PARTS(DGP_ADD_PART_TESTS)
+#undef DGP_ADD_PART_TESTS
   {
     const std::lock_guard lock(registry_mutex());
     tests.insert(tests.end(), registered().begin(), registered().end());

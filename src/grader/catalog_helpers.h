@@ -1,11 +1,13 @@
 #pragma once
-// Shorthands for defining catalog entries (catalog_a1.cpp, reference/grading/*.cpp).
+// Shorthands for defining catalog entries (parts/*_catalog.cpp, reference/grading/*.cpp).
 
 #include <string>
 #include <utility>
 
 #include "grader/catalog.h"
 #include "grader/generators.h"
+#include "grader/parts/a1_local_ops.h"
+#include "grader/parts/a6_queries.h"
 
 namespace dgp::grader::entries {
 
@@ -25,17 +27,18 @@ TestCase with_handle_rounds(TestCase test);
 inline TestCase single(std::string id, std::string assignment, std::string title, OpKind op,
                        TestKind kind, double points, MeshMaker mesh,
                        std::function<OperationSpec(const Mesh&, std::uint64_t)> choose) {
-  TestCase test;
+  LocalOpsSpec spec;
+  spec.op = op;
+  spec.make_operations = [choose = std::move(choose)](const Mesh& input, std::uint64_t seed) {
+    return std::vector<OperationSpec>{choose(input, seed)};
+  };
+  TestCase test = local_ops_test(std::move(spec));
   test.id = std::move(id);
   test.assignment = std::move(assignment);
   test.title = std::move(title);
-  test.op = op;
   test.kind = kind;
   test.points = points;
   test.make_mesh = std::move(mesh);
-  test.make_operations = [choose = std::move(choose)](const Mesh& input, std::uint64_t seed) {
-    return std::vector<OperationSpec>{choose(input, seed)};
-  };
   return with_handle_rounds(std::move(test));
 }
 
@@ -43,15 +46,16 @@ inline TestCase single(std::string id, std::string assignment, std::string title
 inline TestCase sequence(std::string id, std::string assignment, std::string title, OpKind op,
                          double points, MeshMaker mesh, std::vector<std::pair<OpKind, double>> mix,
                          std::size_t count) {
-  TestCase test;
+  LocalOpsSpec spec;
+  spec.op = op;
+  spec.random = {std::move(mix), count};
+  TestCase test = local_ops_test(std::move(spec));
   test.id = std::move(id);
   test.assignment = std::move(assignment);
   test.title = std::move(title);
-  test.op = op;
   test.kind = TestKind::Random;
   test.points = points;
   test.make_mesh = std::move(mesh);
-  test.random = {std::move(mix), count};
   return test;
 }
 
@@ -87,7 +91,7 @@ using QueryMaker = std::function<std::vector<QueryItem>(const Mesh& input, std::
 TestCase query_test(std::string id, std::string title, TestKind kind, double points, MeshMaker mesh,
                     QueryMaker queries);
 // `count` queries of `kind` (Mesh or Bvh) on `mesh`: a third random points in 1.5 times its
-// box, a third at vertices, a third on edges (catalog_a6.cpp).
+// box, a third at vertices, a third on edges (parts/a6_queries_catalog.cpp).
 std::vector<QueryItem> mesh_point_queries(QueryKind kind, const Mesh& mesh, std::uint64_t seed,
                                           std::size_t count);
 

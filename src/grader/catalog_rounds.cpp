@@ -134,11 +134,11 @@ Mesh side_by_side(const Base& base) {
 
 TestCase with_handle_rounds(TestCase test) {
   const MeshMaker make_mesh = test.make_mesh;
-  const OperationMaker make_operations = test.make_operations;
+  const OperationMaker make_operations = local_ops_spec(test).make_operations;
   test.make_mesh = [=](std::uint64_t seed) {
     return side_by_side(base_of(make_mesh, make_operations, seed));
   };
-  test.make_operations = [=](const Mesh&, std::uint64_t seed) {
+  local_ops_spec(test).make_operations = [=](const Mesh&, std::uint64_t seed) {
     const Base base = base_of(make_mesh, make_operations, seed);
     std::vector<OperationSpec> ops;
     for (std::size_t r = 0; r < base.rounds(); ++r) ops.push_back(round_operation(base, r));

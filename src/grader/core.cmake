@@ -1,21 +1,30 @@
 # The grader's core (DESIGN.md "Grader"): the runner <-> judge protocol, the untrusted
 # runner, and the trusted judge (catalog, generators, judging, expected results, grade()).
 
+# The grader's parts (part.h), found by file name in parts/: P_run.cpp and P_protocol.cpp
+# are the runner's side (what a task carries and how it runs), every other P*.cpp the
+# judge's (its tests and its verdicts). The list of parts is DGP_GRADER_PARTS (parts/parts.h).
+file(GLOB dgp_grader_part_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/parts/*.cpp)
+set(dgp_grader_part_runners ${dgp_grader_part_sources})
+list(FILTER dgp_grader_part_runners INCLUDE REGEX "_(run|protocol)\\.cpp$")
+set(dgp_grader_part_judges ${dgp_grader_part_sources})
+list(FILTER dgp_grader_part_judges EXCLUDE REGEX "_(run|protocol)\\.cpp$")
+
 # Task and result files, and the raw mesh dump: shared by the runner and the judge.
 add_library(dgp_grader_protocol STATIC
   ${CMAKE_CURRENT_SOURCE_DIR}/protocol.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/query_protocol.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/raw_dump.cpp
 )
 target_include_directories(dgp_grader_protocol PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(dgp_grader_protocol PUBLIC dgp_mesh PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(dgp_grader_protocol PUBLIC dgp_mesh nlohmann_json::nlohmann_json)
 
 # The runner's logic: reads a task, runs a track's functions on it, writes the result.
 # It holds no expected output; which track it calls is chosen by name at run time.
 add_library(dgp_grader_runner STATIC
   ${CMAKE_CURRENT_SOURCE_DIR}/runner.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/runner_ops.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/runner_queries.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/part.cpp
+  ${dgp_grader_part_runners}
 )
 target_link_libraries(dgp_grader_runner PUBLIC dgp_grader_protocol dgp_assignment)
 
@@ -45,9 +54,9 @@ endif()
 add_library(dgp_grader STATIC
   ${CMAKE_CURRENT_SOURCE_DIR}/results.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/catalog.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/catalog_a1.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/catalog_a6.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/catalog_rounds.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/part_graders.cpp
+  ${dgp_grader_part_judges}
   ${CMAKE_CURRENT_SOURCE_DIR}/generators.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/judge.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/judge_mesh.cpp
@@ -77,15 +86,28 @@ if(TARGET dgp_grader_sandbox)
   target_link_libraries(dgp_grader PUBLIC dgp_grader_sandbox)
   target_compile_definitions(dgp_grader PRIVATE DGP_HAVE_SANDBOX)
 endif()
-if(TARGET dgp_reference AND EXISTS ${PROJECT_SOURCE_DIR}/reference/grading/a1_hidden.cpp)
-  target_sources(dgp_grader PRIVATE ${PROJECT_SOURCE_DIR}/reference/grading/a1_hidden.cpp)
+# Hidden tests, by name: reference/grading/P_hidden.cpp for every part P (parts/P.cpp).
+# The student release has no reference/ folder, and so no hidden tests; in the
+# instructor's tree a part without its file is a mistake.
+if(EXISTS ${PROJECT_SOURCE_DIR}/reference)
+  set(dgp_grader_hidden)
+  foreach(source IN LISTS dgp_grader_part_judges)
+    get_filename_component(part ${source} NAME_WE)
+    if(part MATCHES "_catalog$")
+      continue()
+    endif()
+    set(hidden ${PROJECT_SOURCE_DIR}/reference/grading/${part}_hidden.cpp)
+    if(NOT EXISTS ${hidden})
+      message(FATAL_ERROR "grader part ${part} (src/grader/parts/${part}.cpp) has no hidden tests: "
+                          "reference/grading/${part}_hidden.cpp is missing")
+    endif()
+    list(APPEND dgp_grader_hidden ${hidden})
+  endforeach()
+  file(GLOB dgp_grader_hidden_found CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/reference/grading/*_hidden.cpp)
+  target_sources(dgp_grader PRIVATE ${dgp_grader_hidden})
   target_compile_definitions(dgp_grader PRIVATE DGP_HAVE_HIDDEN_TESTS)
 endif()
 if(TARGET dgp_reference AND EXISTS ${PROJECT_SOURCE_DIR}/reference/grading/refusal_rules.cpp)
   target_sources(dgp_grader PRIVATE ${PROJECT_SOURCE_DIR}/reference/grading/refusal_rules.cpp)
   target_compile_definitions(dgp_grader PRIVATE DGP_HAVE_REFUSAL_CLASSIFIER)
-endif()
-if(TARGET dgp_reference AND EXISTS ${PROJECT_SOURCE_DIR}/reference/grading/a6_hidden.cpp)
-  target_sources(dgp_grader PRIVATE ${PROJECT_SOURCE_DIR}/reference/grading/a6_hidden.cpp)
-  target_compile_definitions(dgp_grader PRIVATE DGP_HAVE_A6_HIDDEN_TESTS)
 endif()

@@ -96,32 +96,38 @@ double locate_tolerance(const Mesh& input) {
   return 1e-7 * std::max(bounding_box(input).diagonal(), 1e-300);
 }
 
-Task make_task(const TestCase& test, const Mesh& input, std::vector<OperationSpec> operations,
-               const std::string& track) {
+Task make_task(const TestCase& test, const std::string& track) {
   Task task;
   task.test = test.id;
+  task.part = test.part;
   task.track = track;
   task.local_ops_track = test.local_ops_track;
   task.checked = true;
-  task.locate_tolerance = locate_tolerance(input);
-  task.operations = std::move(operations);
+  return task;
+}
+
+Task make_task(const TestCase& test, const Mesh& input, std::vector<OperationSpec> operations,
+               const std::string& track) {
+  Task task = make_task(test, track);
+  set_local_ops_task(task, {locate_tolerance(input), std::move(operations)});
   return task;
 }
 
 Expected compute_expected(const TestCase& test, const Mesh& input) {
   // A6 query tests are judged against the framework's queries (judge_queries): nothing to
   // expect but the input's fingerprint, so their files stay tiny and need no reference.
-  if (test.make_queries) return {};
+  if (!is_local_ops_test(test)) return {};
   if (!reference_available())
     throw Error("compute_expected: " + test.id + ": the reference is not linked into this program");
   Expected expected;
-  expected.operations = test.random.count > 0
-                            ? random_operations(input, test.random, test.seed, reference_track())
-                            : test.make_operations(input, test.seed);
+  const LocalOpsSpec& spec = local_ops_spec(test);
+  expected.operations = spec.random.count > 0
+                            ? random_operations(input, spec.random, test.seed, reference_track())
+                            : spec.make_operations(input, test.seed);
   Task task = make_task(test, input, expected.operations, "reference");
   task.local_ops_track = "";  // the expectation is the reference's own, whatever the test says
   expected.mesh = input;
-  const RunResult result = execute_task(task, expected.mesh);
+  const LocalOpsResult result = execute_local_ops(task, expected.mesh);
   for (const Outcome& outcome : result.outcomes) {
     if (outcome.status != OutcomeStatus::Returned && outcome.status != OutcomeStatus::Refused)
       throw Error("compute_expected: " + test.id + ": the reference failed: " + outcome.message);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "grader/catalog.h"
+#include "grader/parts/a1_local_ops.h"
 #include "grader/protocol.h"
 
 namespace dgp::grader {
@@ -29,13 +30,16 @@ Mesh make_input(const TestCase& test);
 // input's bounding-box diagonal.
 double locate_tolerance(const Mesh& input);
 
-// The runner's task for `test` on `track`, with the given operations.
+// The runner's task for `test` on `track`, without the part's payload.
+Task make_task(const TestCase& test, const std::string& track);
+// An A1 task for `test` on `track`, with the given operations.
 Task make_task(const TestCase& test, const Mesh& input, std::vector<OperationSpec> operations,
                const std::string& track);
 
 // Draws the operations (fixed, or a random sequence run on the reference) and runs the
 // reference on them; empty for an A6 query test (judged by judge_queries, its file only
-// fingerprints the input). \throw Error when the reference is not linked or fails.
+// fingerprints the input, as for any test of another part). \throw Error when the
+// reference is not linked or fails.
 Expected compute_expected(const TestCase& test, const Mesh& input);
 
 // The stored expected results of `test` in `dir`. \throw IOError when missing, unreadable or

@@ -247,8 +247,6 @@ std::vector<OperationSpec> random_operations(const Mesh& input, const RandomSequ
   OpsOptions options;
   options.track = &track;
   Ops ops(mesh, options);
-  Task task;
-  task.locate_tolerance = 1e-12;
   std::mt19937_64 random(seed);
   std::vector<OperationSpec> operations;
   for (std::size_t k = 0; k < sequence.count; ++k) {
@@ -256,7 +254,8 @@ std::vector<OperationSpec> random_operations(const Mesh& input, const RandomSequ
     const Halfedge h = draw_target(mesh, op, random);
     if (!h) break;
     operations.push_back(spec(op, h));
-    const Outcome outcome = run_operation(ops, track, mesh, operations.back(), task, k + 1);
+    const Outcome outcome = run_operation(ops, track, mesh, operations.back(), 1e-12,
+                                          /*checked=*/true, k + 1);
     if (outcome.status != OutcomeStatus::Returned && outcome.status != OutcomeStatus::Refused)
       throw Error("random_operations: the " + std::string(track.name) +
                   " track failed: " + outcome.message);

@@ -9,6 +9,7 @@
 
 #include "assignment/track.h"
 #include "grader/catalog.h"
+#include "grader/parts/a1_local_ops.h"
 
 namespace dgp::grader {
 

@@ -13,8 +13,7 @@
 #include "grader/expected.h"
 #include "grader/judge.h"
 #include "grader/launch.h"
-#include "grader/raw_dump.h"
-#include "grader/timing.h"
+#include "grader/part.h"
 #include "mesh/errors.h"
 #include "mesh/io.h"
 #ifdef DGP_HAVE_SANDBOX
@@ -58,7 +57,7 @@ std::string output_tail(const std::string& output) {
 // there is nothing to judge (the runner failed, or its result is refused).
 std::optional<Verdict> receive(const TestCase& test, const Setup& setup, const fs::path& folder,
                                const Mesh& input, std::size_t items, ResultBundle& bundle,
-                               double* cpu_seconds = nullptr) {
+                               double* cpu_seconds) {
   const std::size_t limit = result_bundle_limit(input, items);
   const Launch launch = launch_runner(setup.runner, folder, test.timeout_seconds, limit);
   if (cpu_seconds) *cpu_seconds = launch.cpu_seconds;
@@ -72,55 +71,12 @@ std::optional<Verdict> receive(const TestCase& test, const Setup& setup, const f
                    "the runner " + launch.describe + output_tail(launch.output)};
   }
   try {
-    bundle = decode_result_bundle(launch.result, items + 1);
+    bundle = decode_result_bundle(launch.result);
   } catch (const IOError& error) {
     return Verdict{false, "garbled result",
                    std::string("the runner's result cannot be read: ") + error.what()};
   }
   return std::nullopt;
-}
-
-// Launches the runner on a prepared folder and judges what it sent.
-Verdict run_and_judge(const TestCase& test, const Setup& setup, const fs::path& folder,
-                      const Mesh& input, const Expected& expected) {
-  ResultBundle bundle;
-  double cpu_seconds = 0;
-  if (auto failed =
-          receive(test, setup, folder, input, expected.operations.size(), bundle, &cpu_seconds))
-    return *failed;
-  Mesh yours;
-  try {
-    yours = raw_dump_from_bytes(bundle.raw_dump, "the runner's raw dump");
-  } catch (const IOError& error) {
-    return {false, "garbled result",
-            std::string("the runner's result cannot be read: ") + error.what()};
-  }
-  const Verdict verdict = judge_local_ops(test, input, expected, bundle.result, yours);
-  if (!verdict.passed || test.cost_factor <= 0) return verdict;
-  return judge_cost(test, read_task(folder / "task.json"), folder, cpu_seconds);
-}
-
-// A local-operations test: expected results (computed or from files), task, run, judge.
-Verdict run_and_judge_ops(const TestCase& test, const Setup& setup, const fs::path& folder,
-                          const Mesh& input) {
-  const Expected expected = setup.from_files ? load_expected(test, input, setup.expected_dir)
-                                             : compute_expected(test, input);
-  Task task = make_task(test, input, expected.operations, setup.track);
-  task.checked = test.cost_factor <= 0;  // a cost test times the operations alone
-  write_task(task, folder / "task.json");
-  return run_and_judge(test, setup, folder, input, expected);
-}
-
-// A6: the test's queries, answered by the runner and judged against the framework's queries.
-Verdict run_and_judge_queries(const TestCase& test, const Setup& setup, const fs::path& folder,
-                              const Mesh& input) {
-  Task task = make_task(test, input, {}, setup.track);
-  task.queries = test.make_queries(input, test.seed);
-  write_task(task, folder / "task.json");
-  ResultBundle bundle;
-  if (auto failed = receive(test, setup, folder, input, task.queries.size(), bundle))
-    return *failed;
-  return judge_queries(test, input, task.queries, bundle.result);
 }
 
 TestResult grade_one(const TestCase& test, const Setup& setup, const fs::path& folder) {
@@ -130,11 +86,11 @@ TestResult grade_one(const TestCase& test, const Setup& setup, const fs::path& f
   fs::create_directories(folder);
   write_mesh(make_input(test), (folder / "input.obj").string());
   const Mesh input = read_mesh((folder / "input.obj").string()).mesh;  // what the runner reads
-  const Verdict verdict =
-      test.make_queries ? (test.min_speedup > 0
-                               ? run_and_judge_speedup(test, setup.runner, setup.track, folder, input)
-                               : run_and_judge_queries(test, setup, folder, input))
-                        : run_and_judge_ops(test, setup, folder, input);
+  PartContext context{folder, setup.runner, setup.track, setup.from_files, setup.expected_dir,
+                      [&](std::size_t items, ResultBundle& bundle, double* cpu_seconds) {
+                        return receive(test, setup, folder, input, items, bundle, cpu_seconds);
+                      }};
+  const Verdict verdict = part_grader(test.part).grade(test, input, context);
   result.passed = verdict.passed;
   result.score = verdict.passed ? test.points : 0;
   result.reason = verdict.passed ? "passed" : verdict.reason;

@@ -59,8 +59,7 @@ Verdict failed_outcome(const Outcome& yours, std::size_t k, const OperationSpec&
     case OutcomeStatus::Threw:
       return fail("threw an exception", where + student_message(yours.message));
     default: {
-      const bool broke = yours.message.find(" broke ") != std::string::npos ||
-                         yours.message.find("changed the mesh") != std::string::npos;
+      const bool broke = yours.stop_reason == OpsStopped::Reason::InvariantBroken;
       return fail(broke ? "broke an invariant" : "stopped", where + student_message(yours.message));
     }
   }
@@ -124,7 +123,7 @@ std::string student_message(std::string_view message) {
 }
 
 Verdict judge_local_ops(const TestCase& test, const Mesh& input, const Expected& expected,
-                        const RunResult& yours, const Mesh& your_mesh) {
+                        const LocalOpsResult& yours, const Mesh& your_mesh) {
   const double tolerance =
       test.position_tolerance * std::max(bounding_box(input).diagonal(), 1e-300);
   const bool single = expected.operations.size() == 1;
@@ -151,7 +150,7 @@ Verdict judge_local_ops(const TestCase& test, const Mesh& input, const Expected&
       return fail("refused but changed the mesh",
                   "a refusal must leave the mesh unchanged, bit for bit: " + difference);
   }
-  if (test.random.count == 0 && expected.operations.size() > 1) {
+  if (local_ops_spec(test).random.count == 0 && expected.operations.size() > 1) {
     if (std::optional<Verdict> problem = whole_mesh_problem(your_mesh, expected.mesh))
       return *problem;
     return judge_components(test, your_mesh, expected.mesh, yours.outcomes, expected.outcomes,

@@ -10,6 +10,8 @@
 
 #include "grader/catalog.h"
 #include "grader/expected.h"
+#include "grader/parts/a1_local_ops.h"
+#include "grader/parts/a6_queries.h"
 #include "grader/protocol.h"
 
 namespace dgp::grader {
@@ -30,7 +32,7 @@ std::string student_message(std::string_view message);
 // isomorphism anchored at the returned element and positions within the test's tolerance
 // [O(operations + V + H + F) per anchor tried].
 Verdict judge_local_ops(const TestCase& test, const Mesh& input, const Expected& expected,
-                        const RunResult& yours, const Mesh& your_mesh);
+                        const LocalOpsResult& yours, const Mesh& your_mesh);
 
 // The mesh part alone: your_mesh must be valid and equal expected.mesh up to renumbering,
 // anchored at `last` (the last operation's outcome, when it returned an element).
@@ -53,10 +55,9 @@ std::vector<Mesh> components(const Mesh& mesh);
 // A6: each answer against the framework's own queries (src/query), in order, stopping at the
 // first wrong one: closest points by distance within 1e-9 of the relevant bounding-box
 // diagonal and lying on the face returned; ray hits equal but where the framework flags a
-// hit as near an edge; the BVH by bvh_problems(); the timing ratio >= test.min_speedup
-// (measured by the runner) [O(items log F + F)].
+// hit as near an edge; the BVH by bvh_problems() [O(items log F + F)].
 Verdict judge_queries(const TestCase& test, const Mesh& input, const std::vector<QueryItem>& items,
-                      const RunResult& yours);
+                      const QueriesResult& yours);
 
 // Every problem of `bvh` as a BVH of `mesh` (empty: valid in the sense of handout A6 §4):
 // each node reached once from the root, boxes inside their parent's and holding their

@@ -103,7 +103,7 @@ std::string check_ray(const QueryAnswer& a, const QueryItem& q, bool exact_edges
 }
 
 std::string check_answer(const TestCase& test, const QueryItem& q, const QueryAnswer& a,
-                         const Mesh& input, const RunResult& yours,
+                         const Mesh& input, const QueriesResult& yours,
                          std::optional<query::TriangleBvh>& oracle, double mesh_tol) {
   if (q.kind == QueryKind::BadInput) {
     if (a.status == OutcomeStatus::Threw && a.invalid_input) return "";
@@ -128,7 +128,7 @@ std::string check_answer(const TestCase& test, const QueryItem& q, const QueryAn
       const std::vector<std::string> problems = bvh_problems(input, *yours.bvh);
       return problems.empty() ? "" : "the BVH is not valid: " + problems.front();
     }
-    case QueryKind::Ray: return check_ray(a, q, test.exact_edges);
+    case QueryKind::Ray: return check_ray(a, q, query_spec(test).exact_edges);
     case QueryKind::BadInput: break;
   }
   return "";
@@ -146,7 +146,7 @@ const char* reason_for(QueryKind kind) {
 }  // namespace
 
 Verdict judge_queries(const TestCase& test, const Mesh& input, const std::vector<QueryItem>& items,
-                      const RunResult& yours) {
+                      const QueriesResult& yours) {
   const double mesh_tol = 1e-9 * std::max(bounding_box(input).diagonal(), 1e-300);
   std::optional<query::TriangleBvh> oracle;
   for (std::size_t k = 0; k < items.size(); ++k) {

@@ -1,9 +1,11 @@
 #pragma once
-// JSON forms of the protocol's pieces, shared by protocol.cpp and the expected-results
-// files (expected.cpp). Every from_json_* throws InvalidInput naming the bad field.
+// JSON forms of the protocol's pieces, shared by protocol.cpp, the parts' payloads
+// (parts/*_protocol.cpp) and the expected-results files (expected.cpp). Every
+// from_json_* throws InvalidInput naming the bad field.
 
 #include <nlohmann/json.hpp>
 
+#include "grader/parts/a1_local_ops.h"
 #include "grader/protocol.h"
 
 namespace dgp::grader {
@@ -16,13 +18,6 @@ glm::dvec3 position_from_json(const nlohmann::json& j, const char* field);
 OperationSpec operation_from_json(const nlohmann::json& j);
 // Messages longer than `max_message` characters are cut.
 Outcome outcome_from_json(const nlohmann::json& j, std::size_t max_message = 4000);
-
-// A6 queries (query_protocol.cpp): "queries" of a task, "answers" and "bvh" of a result.
-nlohmann::json queries_to_json(const std::vector<QueryItem>& items);
-std::vector<QueryItem> queries_from_json(const nlohmann::json& j);
-void answers_to_json(const RunResult& result, nlohmann::json& j);
-// At most `max_answers` answers and 4 million BVH nodes. \throw InvalidInput.
-void answers_from_json(const nlohmann::json& j, std::size_t max_answers, RunResult& result);
 
 // The member `key` of object `j`, checked to exist. \throw InvalidInput naming `key`.
 const nlohmann::json& member(const nlohmann::json& j, const char* key);

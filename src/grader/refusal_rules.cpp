@@ -51,7 +51,7 @@ std::string expected_refusal(const TestCase& test, const Mesh& input, const Expe
                           {expected.operations.begin(), expected.operations.begin() + long(k)},
                           "reference");
     task.local_ops_track = "";
-    execute_task(task, before);
+    execute_local_ops(task, before);
   }
   std::string why;
   const OperationSpec& op = expected.operations[k];

@@ -11,7 +11,7 @@ namespace {
 // The first operation (from 0) whose outcome failed or differs from the reference's;
 // nullopt when every outcome agrees (only a mesh differs).
 std::optional<std::size_t> first_failed_outcome(const Expected& expected,
-                                                const RunResult& result) {
+                                                const LocalOpsResult& result) {
   for (std::size_t k = 0; k < result.outcomes.size(); ++k) {
     const Outcome& yours = result.outcomes[k];
     if (yours.status != OutcomeStatus::Returned && yours.status != OutcomeStatus::Refused) return k;
@@ -29,23 +29,22 @@ std::optional<std::size_t> first_failed_outcome(const Expected& expected,
 bool meshes_differ_after(const TestCase& test, const Task& task,
                          const Mesh& input, std::size_t k) {
   const auto run = [&](const std::string& track, Mesh& mesh) {
-    Task prefix = task;
-    prefix.operations.resize(k + 1);
+    Task prefix = first_operations(task, k + 1);
     prefix.track = track;
     if (track == "reference") prefix.local_ops_track = "";
     mesh = input;
-    return execute_task(prefix, mesh);
+    return execute_local_ops(prefix, mesh);
   };
   Mesh yours, reference;
-  const RunResult your_run = run(task.track, yours);
-  const RunResult reference_run = run("reference", reference);
+  const LocalOpsResult your_run = run(task.track, yours);
+  const LocalOpsResult reference_run = run("reference", reference);
   if (your_run.outcomes.size() != k + 1 || reference_run.outcomes.size() != k + 1) return true;
   return !judge_mesh(test, yours, reference, &your_run.outcomes.back(),
                              &reference_run.outcomes.back())
               .passed;
 }
 
-std::size_t failing_operation(const Expected& expected, const RunResult& result,
+std::size_t failing_operation(const Expected& expected, const LocalOpsResult& result,
                               const std::function<bool(std::size_t)>& differs_after) {
   if (const auto k = first_failed_outcome(expected, result)) return *k;
   std::size_t last = result.outcomes.empty() ? 0 : result.outcomes.size() - 1;
@@ -61,7 +60,7 @@ std::size_t failing_operation(const Expected& expected, const RunResult& result,
 }
 
 std::size_t failing_operation(const TestCase& test, const Task& task, const Mesh& input,
-                              const Expected& expected, const RunResult& result) {
+                              const Expected& expected, const LocalOpsResult& result) {
   if (!reference_available())  // nothing to compare with: the last operation
     return failing_operation(expected, result,
                              [&](std::size_t k) { return k + 1 >= result.outcomes.size(); });

@@ -17,11 +17,11 @@ namespace dgp::grader {
 // reference (a binary search over prefixes: a mesh that went wrong stays wrong); else the
 // last operation [O(outcomes), or O(log n) runs of the task].
 std::size_t failing_operation(const TestCase& test, const Task& task, const Mesh& input,
-                              const Expected& expected, const RunResult& result);
+                              const Expected& expected, const LocalOpsResult& result);
 
 // The same with the mesh comparison given: differs_after(k) tells whether the meshes after
 // operations 0..k differ; it is called O(log n) times, only when every outcome agrees.
-std::size_t failing_operation(const Expected& expected, const RunResult& result,
+std::size_t failing_operation(const Expected& expected, const LocalOpsResult& result,
                               const std::function<bool(std::size_t)>& differs_after);
 
 // Whether the meshes after operations 0..k of `task`, run on the task's track and on the

@@ -9,7 +9,7 @@
 #include <unistd.h>
 
 #include "grader/raw_dump.h"
-#include "grader/runner_ops.h"
+#include "grader/part.h"
 #include "mesh/errors.h"
 #include "mesh/io.h"
 
@@ -18,27 +18,18 @@ namespace dgp::grader {
 RunResult execute_task(const Task& task, Mesh& mesh) {
   RunResult result;
   result.mesh = task.mesh;
+  const Track* graded = nullptr;
   const Track* local = nullptr;
+  const PartRunner* part = nullptr;
   try {
     local = &track_named(task.local_ops_track.empty() ? task.track : task.local_ops_track);
-    track_named(task.track);  // the graded side must be linked too
+    graded = &track_named(task.track);  // the graded side must be linked too
+    part = &part_runner(task.part);
   } catch (const std::exception& error) {
-    result.outcomes.push_back({OutcomeStatus::Stopped, std::nullopt, error.what()});
+    result.stopped = error.what();
     return result;
   }
-  if (!task.queries.empty()) {
-    run_queries(task, track_named(task.track), mesh, result);
-    return result;
-  }
-  OpsOptions options;
-  options.track = local;
-  options.checked = task.checked;
-  Ops ops(mesh, options);
-  for (std::size_t k = 0; k < task.operations.size(); ++k) {
-    result.outcomes.push_back(run_operation(ops, *local, mesh, task.operations[k], task, k + 1));
-    const OutcomeStatus status = result.outcomes.back().status;
-    if (status != OutcomeStatus::Returned && status != OutcomeStatus::Refused) break;
-  }
+  part->run(task, *graded, *local, mesh, result);
   return result;
 }
 

@@ -11,12 +11,10 @@
 
 namespace dgp::grader {
 
-// Runs task.operations in order on `mesh`: each through Ops (flip, split, collapse,
-// triangulate; checked when task.checked) or directly from the track's table (the extra
-// operations, checked here the same way), with the local operations of
-// task.local_ops_track (or task.track). Stops after the first operation that threw, is not
-// implemented, broke an invariant, or whose edge cannot be found. Never throws for what
-// the track's functions do [O(operations * V)].
+// Runs the task on `mesh` with its part's runner (part.h), the graded track task.track and
+// the local operations of task.local_ops_track (or task.track); result.stopped says why
+// nothing ran when a track or the part is not in this runner. Never throws for what the
+// track's functions do [O(the part's run)].
 RunResult execute_task(const Task& task, Mesh& mesh);
 
 // Reads FOLDER/task.json and its input mesh and runs execute_task. With result_fd >= 0

@@ -62,7 +62,8 @@ Outcome call_direct(Mesh& mesh, Function* function, Handle target, bool checked,
   Outcome outcome = returned(mesh, function(mesh, target));
   if (before && outcome.status != OutcomeStatus::Stopped) {
     if (std::string broken = check_direct(*before, mesh, outcome, call); !broken.empty()) {
-      outcome = Outcome{OutcomeStatus::Stopped, std::nullopt, broken};
+      outcome = Outcome{OutcomeStatus::Stopped, std::nullopt, broken,
+                        OpsStopped::Reason::InvariantBroken};
     }
   }
   return outcome;
@@ -234,17 +235,19 @@ std::optional<Index> address_operation(Mesh& mesh, const OperationSpec& op, doub
 }
 
 Outcome run_operation(Ops& ops, const Track& track, Mesh& mesh, const OperationSpec& op,
-                      const Task& task, std::size_t number) {
+                      double locate_tolerance, bool checked, std::size_t number) {
   const std::string call = "op #" + std::to_string(number) + " " + function_name(op.op);
   try {
     std::string why;
-    const std::optional<Index> h = address_operation(mesh, op, task.locate_tolerance, why);
+    const std::optional<Index> h = address_operation(mesh, op, locate_tolerance, why);
     if (!h) return stopped("cannot " + describe(op) + ": " + why);
-    return dispatch(ops, track, mesh, op, *h, call, task.checked);
+    return dispatch(ops, track, mesh, op, *h, call, checked);
   } catch (const NotImplemented& error) {
     return {OutcomeStatus::NotImplemented, std::nullopt, error.what()};
   } catch (const OpsStopped& error) {
-    return stopped(error.what());
+    Outcome outcome = stopped(error.what());
+    outcome.stop_reason = error.reason();
+    return outcome;
   } catch (const std::exception& error) {
     return {OutcomeStatus::Threw, std::nullopt, call + " threw: " + error.what()};
   } catch (...) {

@@ -5,7 +5,7 @@
 #include <optional>
 
 #include "assignment/ops.h"
-#include "grader/protocol.h"
+#include "grader/parts/a1_local_ops.h"
 
 namespace dgp::grader {
 
@@ -27,13 +27,10 @@ std::optional<Index> address_operation(Mesh& mesh, const OperationSpec& op, doub
 // corners (at most 1000); empty when the index is out of range or erased.
 std::vector<glm::dvec3> element_positions(const Mesh& mesh, ElementKind kind, Index index);
 
-// Runs one operation; `number` (from 1) names it in messages. Never throws.
+// Runs one operation, addressed within `locate_tolerance`; `number` (from 1) names it in
+// messages; with `checked`, the operations Ops does not dispatch are checked here as Ops
+// checks its own. Never throws.
 Outcome run_operation(Ops& ops, const Track& track, Mesh& mesh, const OperationSpec& op,
-                      const Task& task, std::size_t number);
-
-// A6: answers task.queries with `track`'s query functions on `mesh`, one answer per item,
-// stopping after an answer that is not implemented or threw unexpectedly; a BuildBvh or
-// Bvh item reports the BVH built. Never throws [O(items * F)].
-void run_queries(const Task& task, const Track& track, const Mesh& mesh, RunResult& result);
+                      double locate_tolerance, bool checked, std::size_t number);
 
 }  // namespace dgp::grader

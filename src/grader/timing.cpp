@@ -78,10 +78,9 @@ std::string number(double x) { return formatted("%.3g", x); }
 Verdict run_and_judge_speedup(const TestCase& test, const fs::path& runner,
                               const std::string& track, const fs::path& folder,
                               const Mesh& input) {
-  Task naive = make_task(test, input, {}, track);
-  naive.queries = test.make_queries(input, test.seed);
-  Task bvh = naive;
-  bvh.queries = {{QueryKind::BuildBvh}};
+  const QuerySpec& spec = query_spec(test);
+  QueriesTask naive{spec.make_queries(input, test.seed)};
+  QueriesTask bvh{{{QueryKind::BuildBvh}}};
   for (std::size_t k = 0; k < kBvhQueriesPerNaive; ++k) {
     for (const QueryItem& q : naive.queries) {
       QueryItem item = q;
@@ -90,42 +89,46 @@ Verdict run_and_judge_speedup(const TestCase& test, const fs::path& runner,
     }
   }
   const Baseline framework = baseline(runner, track);
-  const Task base = make_task(test, input, {}, framework.track);
+  Task base = make_task(test, framework.track);
+  set_queries_task(base, {});
   std::string failure;
   const double base_cpu =
       best_cpu(framework.runner, folder, "baseline", base, test.timeout_seconds,
                result_bundle_limit(input, 1), failure);
   if (!failure.empty()) return {false, "baseline failed", failure};
   double cost[2] = {0, 0};
-  const Task* tasks[2] = {&naive, &bvh};
+  const QueriesTask* payloads[2] = {&naive, &bvh};
   const char* names[2] = {"naive", "bvh"};
   for (int k = 0; k < 2; ++k) {
-    const Timed run = run_in(runner, folder, names[k], *tasks[k], test.timeout_seconds,
-                             result_bundle_limit(input, tasks[k]->queries.size()));
+    const std::vector<QueryItem>& queries = payloads[k]->queries;
+    Task task = make_task(test, track);
+    set_queries_task(task, *payloads[k]);
+    const Timed run = run_in(runner, folder, names[k], task, test.timeout_seconds,
+                             result_bundle_limit(input, queries.size()));
     if (!run.launch.exited_cleanly)
       return {false, run.launch.describe,
               std::string("the ") + names[k] + " run: the runner " + run.launch.describe};
     if (run.launch.result_too_large)
       return {false, "result too large",
               std::string("the ") + names[k] + " run's result is larger than a correct one can be"};
-    RunResult result;
+    QueriesResult result;
     try {
-      result = decode_result_bundle(run.launch.result, tasks[k]->queries.size() + 1).result;
+      result = queries_result(decode_result_bundle(run.launch.result).result, queries.size() + 1);
     } catch (const IOError& error) {
       return {false, "garbled result",
               std::string("the runner's result cannot be read: ") + error.what()};
     }
-    Verdict verdict = judge_queries(test, input, tasks[k]->queries, result);
+    Verdict verdict = judge_queries(test, input, queries, result);
     if (!verdict.passed) return verdict;
     cost[k] = std::max(run.launch.cpu_seconds - base_cpu, kResolutionSeconds) /
-              static_cast<double>(tasks[k]->queries.size() - (k == 1 ? 1 : 0));
+              static_cast<double>(queries.size() - (k == 1 ? 1 : 0));
   }
   const double ratio = cost[0] / cost[1];
-  if (ratio >= test.min_speedup) return {true, "passed", ""};
+  if (ratio >= spec.min_speedup) return {true, "passed", ""};
   return {false, "too slow",
           "closest_point_bvh was " + number(ratio) +
               " times as fast as closest_point_on_mesh per query, expected at least " +
-              number(test.min_speedup) + " (CPU time measured by the judge: " +
+              number(spec.min_speedup) + " (CPU time measured by the judge: " +
               std::to_string(naive.queries.size()) + " naive queries " +
               seconds(cost[0] * static_cast<double>(naive.queries.size())) + ", " +
               std::to_string(bvh.queries.size() - 1) + " BVH queries with the build " +
@@ -139,8 +142,7 @@ Verdict judge_cost([[maybe_unused]] const TestCase& test, [[maybe_unused]] const
 #else
   Task reference = task;
   reference.track = "reference";
-  Task base = reference;
-  base.operations.clear();
+  const Task base = first_operations(reference, 0);
   std::string failure;
   const double base_cpu =
       best_cpu(DGP_REFERENCE_RUNNER_PATH, folder, "baseline", base, test.timeout_seconds,
@@ -152,11 +154,12 @@ Verdict judge_cost([[maybe_unused]] const TestCase& test, [[maybe_unused]] const
   if (!failure.empty()) return {false, "baseline failed", failure};
   const double reference_cost = std::max(reference_cpu - base_cpu, kResolutionSeconds);
   const double your_cost = your_cpu - base_cpu;
-  if (your_cost <= test.cost_factor * reference_cost) return {true, "passed", ""};
+  const double cost_factor = local_ops_spec(test).cost_factor;
+  if (your_cost <= cost_factor * reference_cost) return {true, "passed", ""};
   return {false, "too slow",
-          "your " + std::to_string(task.operations.size()) + " operations took " +
+          "your " + std::to_string(local_ops_task(task).operations.size()) + " operations took " +
               seconds(your_cost) + " of CPU time, the reference's " + seconds(reference_cost) +
-              "; the budget is " + number(test.cost_factor) +
+              "; the budget is " + number(cost_factor) +
               " times the reference's (CPU time measured by the judge, start-up taken off; "
               "an operation that scans the whole mesh is too slow)"};
 #endif

@@ -16,13 +16,13 @@ namespace dgp::grader {
 // A6 speed-up: `test`'s naive queries and as many BVH queries (the BVH built once per
 // run) in separate runs of `runner` in subfolders of `folder` (which holds input.obj),
 // each checked like any query test; then naive over BVH CPU time per query must be at
-// least test.min_speedup.
+// least the test's min_speedup.
 Verdict run_and_judge_speedup(const TestCase& test, const std::filesystem::path& runner,
                               const std::string& track, const std::filesystem::path& folder,
                               const Mesh& input);
 
 // A1 cost: `task` (already run and judged correct in `folder`, in `your_cpu` CPU seconds)
-// run again by the reference's runner; yours must cost at most test.cost_factor times the
+// run again by the reference's runner; yours must cost at most the test's cost_factor times the
 // reference's operations, beyond the framework's own work.
 Verdict judge_cost(const TestCase& test, const Task& task, const std::filesystem::path& folder,
                    double your_cpu);

@@ -30,17 +30,17 @@ struct Answered {
   TestCase test;
   Mesh input;
   std::vector<QueryItem> items;
-  RunResult result;
+  QueriesResult result;
 };
 
 Answered answered(const std::string& id) {
   Answered a{test_named(id), {}, {}, {}};
   a.input = make_input(a.test);
-  a.items = a.test.make_queries(a.input, a.test.seed);
-  Task task = make_task(a.test, a.input, {}, "reference");
-  task.queries = a.items;
+  a.items = query_spec(a.test).make_queries(a.input, a.test.seed);
+  Task task = make_task(a.test, "reference");
+  set_queries_task(task, {a.items});
   Mesh mesh = a.input;
-  a.result = execute_task(task, mesh);
+  a.result = queries_result(execute_task(task, mesh), a.items.size());
   REQUIRE(a.result.answers.size() == a.items.size());
   return a;
 }
@@ -65,7 +65,8 @@ TEST_CASE("A6 catalog: ids, points and visibility", "[grader][A6]") {
   for (const TestCase& test : a6) {
     INFO(test.id);
     CHECK(test.assignment == "A6");
-    CHECK(static_cast<bool>(test.make_queries));
+    CHECK(test.part == kQueriesPart);
+    CHECK(static_cast<bool>(query_spec(test).make_queries));
     total += test.points;
     if (test.visibility == Visibility::Visible) visible += test.points;
   }
@@ -81,16 +82,23 @@ TEST_CASE("A6 protocol: queries, answers and the BVH survive the files", "[grade
   const fs::path dir = fs::temp_directory_path() / ("dgp-a6-test-" + std::to_string(getpid()));
   fs::create_directories(dir);
   const Answered a = answered("A6.bvh.structure");
-  Task task = make_task(a.test, a.input, {}, "student");
-  task.queries = answered("A6.ray.random").items;
+  Task task = make_task(a.test, "student");
+  set_queries_task(task, {answered("A6.ray.random").items});
   write_task(task, dir / "task.json");
   CHECK(read_task(dir / "task.json") == task);
-  write_result(a.result, dir / "result.json");
-  const RunResult back = read_result(dir / "result.json", a.items.size() + 1);
+  CHECK(queries_task(read_task(dir / "task.json")).queries == answered("A6.ray.random").items);
+  RunResult result;
+  set_queries_result(result, a.result);
+  write_result(result, dir / "result.json");
+  const QueriesResult back = queries_result(read_result(dir / "result.json"), a.items.size() + 1);
   REQUIRE(back.bvh);
   CHECK(back.bvh->boxes.size() == a.result.bvh->boxes.size());
   CHECK(back == a.result);
-  CHECK_THROWS_AS(read_result(dir / "result.json", 0), IOError);  // more answers than asked
+  // More answers than asked, or a BVH node that is not 10 numbers, is refused naming the file.
+  CHECK_THROWS_AS(queries_result(read_result(dir / "result.json"), 0), IOError);
+  result.payload["bvh"]["nodes"][0] = {1, 2, 3};
+  write_result(result, dir / "result.json");
+  CHECK_THROWS_AS(queries_result(read_result(dir / "result.json"), a.items.size()), IOError);
   fs::remove_all(dir);
 }
 
@@ -170,7 +178,7 @@ TEST_CASE("A6 judge: one wrong answer is caught by each kind", "[grader][A6][jud
     const Verdict verdict = judged(a);
     CHECK(verdict.reason == "wrong hit");
     CHECK(verdict.details.find("edges and corners belong to the triangle") != std::string::npos);
-    a.test.exact_edges = false;  // the lenient rule of the random tests lets it pass
+    query_spec(a.test).exact_edges = false;  // the lenient rule of the random tests lets it pass
     CHECK(judged(a).passed);
   }
   SECTION("exact rays: a NaN hit at a triangle whose first two corners coincide") {
@@ -211,7 +219,7 @@ TEST_CASE("A6 timing: the judge times naive and BVH runs itself", "[grader][A6][
   TestCase strict = select_tests("A6.bvh.timing_ratio").at(0);
   strict.id = "T6.bvh.timing_unreachable";
   strict.assignment = "T6";
-  strict.min_speedup = 1e9;  // no BVH is that fast: the figure shows in the message
+  query_spec(strict).min_speedup = 1e9;  // no BVH is that fast: the figure shows in the message
   register_test(strict);
   GradeOptions options;
   options.only = "T6.*";

@@ -13,6 +13,7 @@
 
 #include "grader/expected.h"
 #include "grader/judge.h"
+#include "grader/part.h"
 #include "grader/runner_ops.h"
 #include "mesh/validate.h"
 
@@ -33,14 +34,18 @@ TEST_CASE("catalog ids are unique, well formed and name their assignment", "[gra
     CHECK(test.timeout_seconds <= 30);
     CHECK_FALSE(test.title.empty());
     CHECK(bool(test.make_mesh));
-    CHECK((test.random.count > 0 || bool(test.make_operations) || bool(test.make_queries)));
+    CHECK_NOTHROW(part_grader(test.part));  // every test belongs to a part of the list
+    if (is_query_test(test))
+      CHECK(bool(query_spec(test).make_queries));
+    else
+      CHECK((local_ops_spec(test).random.count > 0 || bool(local_ops_spec(test).make_operations)));
   }
 }
 
 TEST_CASE("every A1 operation has easy, boundary, refusal and random tests", "[grader][catalog]") {
   std::map<OpKind, std::set<TestKind>> kinds;
   for (const TestCase& test : catalog()) {
-    if (!test.make_queries) kinds[test.op].insert(test.kind);  // A6 query tests have no op
+    if (is_local_ops_test(test)) kinds[local_ops_spec(test).op].insert(test.kind);
   }
   using K = TestKind;
   const std::set<K> all = {K::Easy, K::Boundary, K::Refusal, K::Random};
@@ -90,10 +95,10 @@ TEST_CASE("every test's input is a valid mesh and its fixed operation is address
     INFO(test.id << " seed " << test.seed);
     const Mesh input = make_input(test);
     CHECK(validate(input).ok());
-    if (test.make_queries)
-      CHECK_FALSE(test.make_queries(input, test.seed).empty());
-    else if (test.random.count == 0) {
-      const std::vector<OperationSpec> ops = test.make_operations(input, test.seed);
+    if (is_query_test(test))
+      CHECK_FALSE(query_spec(test).make_queries(input, test.seed).empty());
+    else if (local_ops_spec(test).random.count == 0) {
+      const std::vector<OperationSpec> ops = local_ops_spec(test).make_operations(input, test.seed);
       CHECK(ops.size() == components(input).size());
       Mesh addressed = input;  // every round's handles and element are found by position
       for (const OperationSpec& op : ops) {
@@ -114,7 +119,7 @@ TEST_CASE("the reference refuses every round of a refusal case and no round of a
     return;
   }
   for (const TestCase& test : catalog()) {
-    if (test.make_queries || test.random.count > 0) continue;
+    if (!is_local_ops_test(test) || local_ops_spec(test).random.count > 0) continue;
     INFO(test.id);
     const Expected expected = compute_expected(test, make_input(test));
     for (const Outcome& outcome : expected.outcomes)
@@ -179,10 +184,10 @@ RoundState state_of_round(const Mesh& input, const OperationSpec& op) {
 TEST_CASE("handle-choice rounds: each hand-made case runs once per copy, one copy per round",
           "[grader][catalog][rounds]") {
   for (const TestCase& test : catalog()) {
-    if (test.make_queries || test.random.count > 0) continue;
+    if (!is_local_ops_test(test) || local_ops_spec(test).random.count > 0) continue;
     INFO(test.id);
     const Mesh input = make_input(test);
-    const std::vector<OperationSpec> ops = test.make_operations(input, test.seed);
+    const std::vector<OperationSpec> ops = local_ops_spec(test).make_operations(input, test.seed);
     CHECK(ops.size() >= 2);
     CHECK(ops.size() % 2 == 0);
     CHECK(components(input).size() == ops.size());
@@ -199,7 +204,7 @@ TEST_CASE("handle-choice rounds: the operated edge runs both ways and each endpo
     const TestCase test = select_tests(id).at(0);
     const Mesh input = make_input(test);
     std::set<std::string> seen;
-    for (const OperationSpec& op : test.make_operations(input, test.seed)) {
+    for (const OperationSpec& op : local_ops_spec(test).make_operations(input, test.seed)) {
       const RoundState round = state_of_round(input, op);
       const Halfedge h = round.h, t = h.twin();
       const Edge e = h.edge();
@@ -225,7 +230,7 @@ TEST_CASE("handle-choice rounds: a face operation's neighbours and corners rotat
   const TestCase test = select_tests("A1.triangulate.quad").at(0);
   const Mesh input = make_input(test);
   std::set<std::string> seen;
-  for (const OperationSpec& op : test.make_operations(input, test.seed)) {
+  for (const OperationSpec& op : local_ops_spec(test).make_operations(input, test.seed)) {
     const RoundState round = state_of_round(input, op);
     CHECK(round.h.face().halfedge() == round.h);  // the fan corner is the test's
     const Halfedge across = round.h.twin();

@@ -5,7 +5,7 @@ if(NOT TARGET dgp_grader)
 endif()
 
 dgp_add_test(grader_protocol_test ${CMAKE_CURRENT_SOURCE_DIR}/protocol_test.cpp)
-target_link_libraries(grader_protocol_test PRIVATE dgp_grader_protocol)
+target_link_libraries(grader_protocol_test PRIVATE dgp_grader_runner)
 
 # The judge needs the reference (instructor tree); the student release has no such test.
 if(TARGET dgp_reference)

@@ -26,14 +26,14 @@ struct Case {
   TestCase test;
   Mesh input;
   Expected expected;
-  RunResult yours;
+  LocalOpsResult yours;
   Mesh your_mesh;
 
   explicit Case(const std::string& id, const std::string& track = "reference") : test(find(id)) {
     input = make_input(test);
     expected = compute_expected(test, input);
     your_mesh = input;
-    yours = execute_task(make_task(test, input, expected.operations, track), your_mesh);
+    yours = execute_local_ops(make_task(test, input, expected.operations, track), your_mesh);
   }
   Verdict judge() const { return judge_local_ops(test, input, expected, yours, your_mesh); }
 };
@@ -157,6 +157,23 @@ TEST_CASE("stubs are 'not implemented'; an exception is 'threw'", "[grader][judg
   CHECK(contains(verdict.details, "oops"));
 }
 
+TEST_CASE("an invariant break is told by the stop reason, never by the message",
+          "[grader][judge]") {
+  Case c("A1.split.interior");
+  // Ops' own wording for a refusal that changed the mesh has no " broke ": the reason counts.
+  c.yours.outcomes[0] = {OutcomeStatus::Stopped, std::nullopt,
+                         "op #1 split_edge(e3) refused but changed v2",
+                         OpsStopped::Reason::InvariantBroken};
+  CHECK(c.judge().reason == "broke an invariant");
+  // A student's message that looks like a break does not make one.
+  c.yours.outcomes[0] = {OutcomeStatus::Stopped, std::nullopt,
+                         "op #1 split_edge broke everything (not really)",
+                         OpsStopped::Reason::Cancelled};
+  CHECK(c.judge().reason == "stopped");
+  c.yours.outcomes[0].stop_reason = std::nullopt;  // the runner's own stop: an edge not found
+  CHECK(c.judge().reason == "stopped");
+}
+
 TEST_CASE("prerequisite independence: Ops on the reference's local operations",
           "[grader][runner]") {
   // A task graded on the student track whose Ops uses the reference's local operations: the
@@ -168,12 +185,12 @@ TEST_CASE("prerequisite independence: Ops on the reference's local operations",
   Mesh mesh = input;
   const Task task = make_task(test, input, expected.operations, "student");
   CHECK(task.local_ops_track == "reference");
-  const RunResult result = execute_task(task, mesh);
+  const LocalOpsResult result = execute_local_ops(task, mesh);
   CHECK(judge_local_ops(test, input, expected, result, mesh).passed);
   Mesh own = input;
   Task own_task = task;
   own_task.local_ops_track = "";
-  CHECK(execute_task(own_task, own).outcomes.at(0).status == OutcomeStatus::NotImplemented);
+  CHECK(execute_local_ops(own_task, own).outcomes.at(0).status == OutcomeStatus::NotImplemented);
 }
 
 TEST_CASE("the runner stops, naming the position, when an addressed edge is missing",
@@ -183,7 +200,7 @@ TEST_CASE("the runner stops, naming the position, when an addressed edge is miss
   OperationSpec op = compute_expected(test, input).operations[0];
   op.to += glm::dvec3(5, 5, 5);
   Mesh mesh = input;
-  const RunResult result = execute_task(make_task(test, input, {op, op}, "reference"), mesh);
+  const LocalOpsResult result = execute_local_ops(make_task(test, input, {op, op}, "reference"), mesh);
   REQUIRE(result.outcomes.size() == 1);  // stopped after the first
   CHECK(result.outcomes[0].status == OutcomeStatus::Stopped);
   CHECK(contains(result.outcomes[0].message, "your mesh has no vertex at ("));

@@ -1,6 +1,7 @@
 // The runner <-> judge files: task and result round trips, hostile or garbled result files
 // (they come from a process running student code), and the raw mesh dump, which must carry
-// a broken mesh back to the judge intact so that its own validator can diagnose it.
+// a broken mesh back to the judge intact so that its own validator can diagnose it. The
+// payload is part A1's (grader/parts/a1_local_ops.h), the part most results carry.
 
 #include "grader/protocol.h"
 
@@ -12,6 +13,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "grader/parts/a1_local_ops.h"
 #include "grader/raw_dump.h"
 #include "mesh/errors.h"
 #include "mesh/primitives.h"
@@ -37,10 +39,12 @@ void write_text(const fs::path& path, const std::string& text) {
 Task sample_task() {
   Task task;
   task.test = "A1.flip.interior";
+  task.part = kLocalOpsPart;
   task.track = "student";
   task.local_ops_track = "reference";
-  task.locate_tolerance = 1.5e-7;
-  task.operations = {{OpKind::Flip,
+  LocalOpsTask payload;
+  payload.locate_tolerance = 1.5e-7;
+  payload.operations = {{OpKind::Flip,
                       {0.1, 0.2, 0.3},
                       {1, 2, 3},
                       {0, 0, 0},
@@ -48,16 +52,34 @@ Task sample_task() {
                        {ElementKind::Vertex, {0.1, 0.2, 0.3}, {1, 2, 3}},
                        {ElementKind::Face, {1, 2, 3}, {0.5, 0, 0}}}},
                      {OpKind::Extrude, {0.5, 1.0 / 3.0, 0}, {1, 0, 0}, {0, 0, 0.25}, {}}};
+  set_local_ops_task(task, payload);
   return task;
+}
+
+LocalOpsResult sample_outcomes() {
+  LocalOpsResult result;
+  result.outcomes = {{OutcomeStatus::Returned,
+                      ReturnedElement{ElementKind::Vertex, 7, {{0.5, 1.0 / 3.0, -2}}}, ""},
+                     {OutcomeStatus::Refused, std::nullopt, ""},
+                     {OutcomeStatus::Threw, std::nullopt, "op #3 split_edge threw: boom"},
+                     {OutcomeStatus::Stopped, std::nullopt, "op #4 flip_edge broke ...",
+                      OpsStopped::Reason::InvariantBroken}};
+  return result;
 }
 
 RunResult sample_result() {
   RunResult result;
-  result.outcomes = {{OutcomeStatus::Returned,
-                      ReturnedElement{ElementKind::Vertex, 7, {{0.5, 1.0 / 3.0, -2}}}, ""},
-                     {OutcomeStatus::Refused, std::nullopt, ""},
-                     {OutcomeStatus::Threw, std::nullopt, "op #3 split_edge threw: boom"}};
+  set_local_ops_result(result, sample_outcomes());
   return result;
+}
+
+// A result file read as the judge reads it: the framework's fields, then A1's payload.
+LocalOpsResult read_outcomes(const fs::path& path, std::size_t most) {
+  return local_ops_result(read_result(path), most, path.string());
+}
+
+LocalOpsResult decode_outcomes(const std::string& bytes, std::size_t most) {
+  return local_ops_result(decode_result_bundle(bytes).result, most);
 }
 
 }  // namespace
@@ -66,8 +88,10 @@ TEST_CASE("task and result files round trip exactly", "[grader][protocol]") {
   const fs::path task_path = scratch("task.json"), result_path = scratch("result.json");
   write_task(sample_task(), task_path);
   CHECK(read_task(task_path) == sample_task());  // positions too: JSON doubles round trip
+  CHECK(local_ops_task(read_task(task_path)) == local_ops_task(sample_task()));
   write_result(sample_result(), result_path);
-  CHECK(read_result(result_path, 3) == sample_result());
+  CHECK(read_result(result_path) == sample_result());
+  CHECK(read_outcomes(result_path, 4) == sample_outcomes());  // the stop reason too
 }
 
 TEST_CASE("a garbled or hostile result file is refused, naming the file", "[grader][protocol]") {
@@ -97,12 +121,17 @@ TEST_CASE("a garbled or hostile result file is refused, naming the file", "[grad
        R"({"outcomes":[{"status":"threw","message":42}],"mesh":"result.raw"})"},
       {"mesh outside the folder", R"({"outcomes":[],"mesh":"../../etc/passwd"})"},
       {"mesh not a string", R"({"outcomes":[],"mesh":7})"},
+      {"unknown stop reason",
+       R"({"outcomes":[{"status":"stopped","stop_reason":"tired"}],"mesh":"result.raw"})"},
+      {"stop reason not a string",
+       R"({"outcomes":[{"status":"stopped","stop_reason":0}],"mesh":"result.raw"})"},
+      {"stopped not a string", R"({"outcomes":[],"mesh":"result.raw","stopped":1})"},
   };
   for (const auto& [name, text] : cases) {
     INFO(name);
     write_text(path, text);
     try {
-      read_result(path, 2);
+      read_outcomes(path, 2);
       FAIL("accepted");
     } catch (const IOError& error) {
       CHECK(std::string(error.what()).find(path.string()) != std::string::npos);
@@ -119,7 +148,7 @@ TEST_CASE("a result file larger than the cap is refused without reading it", "[g
     for (int k = 0; k < 17; ++k) out << chunk;
     out << "\"}";
   }
-  CHECK_THROWS_AS(read_result(path, 1), IOError);
+  CHECK_THROWS_AS(read_result(path), IOError);
   fs::remove(path);
 }
 
@@ -128,29 +157,32 @@ TEST_CASE("a result bundle round trips; a cut, padded or deep one is refused",
   const Mesh mesh = icosphere(1);
   const std::string raw = raw_dump_bytes(mesh);
   const std::string bundle = encode_result_bundle(sample_result(), raw);
-  const ResultBundle back = decode_result_bundle(bundle, 3);
+  const ResultBundle back = decode_result_bundle(bundle);
   CHECK(back.result == sample_result());
+  CHECK(local_ops_result(back.result, 4) == sample_outcomes());
   CHECK(back.raw_dump == raw);
   CHECK(same_raw_records(raw_dump_from_bytes(back.raw_dump, "dump"), mesh));
   auto refused = [](const std::string& bytes, std::size_t most, const std::string& why) {
     try {
-      decode_result_bundle(bytes, most);
+      decode_outcomes(bytes, most);
       FAIL("accepted");
     } catch (const IOError& error) {
       INFO(error.what());
       CHECK(std::string(error.what()).find(why) != std::string::npos);
     }
   };
-  refused("", 3, "the runner sent nothing");
-  refused("DGPRAW01", 3, "bad magic");
-  refused(bundle.substr(0, bundle.size() - 1), 3, "announces a raw dump");
-  refused(bundle + "x", 3, "1 bytes after the raw dump");
-  refused(bundle.substr(0, 12), 3, "cut before result text");
-  refused(bundle, 2, "more outcomes (3) than operations (2)");
+  refused("", 4, "the runner sent nothing");
+  refused("DGPRAW01", 4, "bad magic");
+  refused(bundle.substr(0, bundle.size() - 1), 4, "announces a raw dump");
+  refused(bundle + "x", 4, "1 bytes after the raw dump");
+  refused(bundle.substr(0, 12), 4, "cut before result text");
+  refused(bundle, 2, "more outcomes (4) than operations (2)");
   // Depth is checked before parsing: brackets inside strings do not count.
-  RunResult quoted;
+  LocalOpsResult quoted;
   quoted.outcomes = {{OutcomeStatus::Threw, std::nullopt, std::string(100, '[')}};
-  CHECK(decode_result_bundle(encode_result_bundle(quoted, raw), 1).result == quoted);
+  RunResult quoted_result;
+  set_local_ops_result(quoted_result, quoted);
+  CHECK(decode_outcomes(encode_result_bundle(quoted_result, raw), 1) == quoted);
   const std::string deep =
       std::string(kMaxJsonDepth + 1, '[') + std::string(kMaxJsonDepth + 1, ']');
   std::string text = "DGPRES01";

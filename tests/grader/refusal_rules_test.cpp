@@ -106,7 +106,7 @@ TEST_CASE("refusal rules: a missed refusal names its rule in the feedback", "[gr
     const Mesh input = make_input(test);
     const Expected expected = compute_expected(test, input);
     REQUIRE(expected.outcomes.front().status == OutcomeStatus::Refused);
-    RunResult yours;
+    LocalOpsResult yours;
     yours.outcomes = {{OutcomeStatus::Returned, ReturnedElement{ElementKind::Edge, 0, {}}, ""}};
     const Verdict verdict = judge_local_ops(test, input, expected, yours, input);
     CHECK(verdict.reason == "did not refuse");
@@ -121,9 +121,10 @@ TEST_CASE("refusal rules: a refusal broken by an invariant says what was expecte
     if (t.id == "A1.collapse.link_refused") test = t;
   const Mesh input = make_input(test);
   const Expected expected = compute_expected(test, input);
-  RunResult yours;
+  LocalOpsResult yours;
   yours.outcomes = {{OutcomeStatus::Stopped, std::nullopt,
-                     "op #1 collapse_edge broke duplicate-edge at e11: e3 joins the same vertices"}};
+                     "op #1 collapse_edge broke duplicate-edge at e11: e3 joins the same vertices",
+                     OpsStopped::Reason::InvariantBroken}};
   const Verdict verdict = judge_local_ops(test, input, expected, yours, input);
   CHECK(verdict.reason == "did not refuse");
   CHECK(verdict.details ==

@@ -24,18 +24,21 @@ struct Splits {
   Mesh input = icosphere(1);
   Task task;
   Expected expected;
-  RunResult result;
+  LocalOpsResult result;
   Splits() {
     task.test = test.id;
+    task.part = test.part;
     task.track = "reference";
-    task.locate_tolerance = locate_tolerance(input);
+    LocalOpsTask payload;
+    payload.locate_tolerance = locate_tolerance(input);
     for (Index e : {0, 10, 20, 30, 40, 50, 60, 70}) {
       const Halfedge h = input.edge(e).halfedge();
-      task.operations.push_back({OpKind::Split, h.vertex().position(), h.tip().position(), {}, {}});
+      payload.operations.push_back({OpKind::Split, h.vertex().position(), h.tip().position(), {}, {}});
     }
-    expected.operations = task.operations;
+    set_local_ops_task(task, payload);
+    expected.operations = payload.operations;
     expected.mesh = input;
-    expected.outcomes = execute_task(task, expected.mesh).outcomes;
+    expected.outcomes = execute_local_ops(task, expected.mesh).outcomes;
     result.outcomes = expected.outcomes;
   }
 };

@@ -20,14 +20,25 @@ grader::OperationSpec edge_op(const Mesh& mesh, grader::OpKind kind, Index e) {
 }
 
 // Flip e0, split e5, flip e9 of an icosphere: three operations, none refused.
-grader::Task three_operations(const Mesh& mesh, const std::string& track) {
+grader::Task with_operations(std::vector<grader::OperationSpec> operations,
+                             const std::string& track) {
   grader::Task task;
   task.test = "A1.viewer.replay";
+  task.part = grader::kLocalOpsPart;
   task.track = track;
-  task.operations = {edge_op(mesh, grader::OpKind::Flip, 0),
-                     edge_op(mesh, grader::OpKind::Split, 5),
-                     edge_op(mesh, grader::OpKind::Flip, 9)};
+  grader::set_local_ops_task(task, {1e-9, std::move(operations)});
   return task;
+}
+
+grader::Task three_operations(const Mesh& mesh, const std::string& track) {
+  return with_operations({edge_op(mesh, grader::OpKind::Flip, 0),
+                          edge_op(mesh, grader::OpKind::Split, 5),
+                          edge_op(mesh, grader::OpKind::Flip, 9)},
+                         track);
+}
+
+grader::OperationSpec operation(const grader::Task& task, std::size_t k) {
+  return grader::local_ops_task(task).operations.at(k);
 }
 
 void run_to_end(Session& s, const grader::Task& task, const Track& track) {
@@ -57,13 +68,13 @@ TEST_CASE("replay: the test's operations, stopped before the one asked for", "[v
     REQUIRE(stop_before_operation(s, task, 2));
     CHECK(s.mesh().n_vertices() == input.n_vertices());
     CHECK(s.step_label().find("iteration 2") != std::string::npos);
-    CHECK(selects(s, task.operations[1]));
+    CHECK(selects(s, operation(task, 1)));
     CHECK(s.message().text.find("stopped before operation #2 (split") != std::string::npos);
   }
   SECTION("before operation 3: the split is in the mesh") {
     REQUIRE(stop_before_operation(s, task, 3));
     CHECK(s.mesh().n_vertices() == input.n_vertices() + 1);
-    CHECK(selects(s, task.operations[2]));
+    CHECK(selects(s, operation(task, 2)));
   }
   SECTION("an operation the test does not have: false, at the last step") {
     CHECK_FALSE(stop_before_operation(s, task, 4));
@@ -79,17 +90,17 @@ TEST_CASE("replay: a failing operation ends the run with the runner's message", 
   CHECK(s.run()->outcome().status == RunStatus::Threw);
   CHECK(s.run()->outcome().message.find("flip_edge is not implemented yet") != std::string::npos);
   REQUIRE(stop_before_operation(s, task, 1));
-  CHECK(selects(s, task.operations[0]));
+  CHECK(selects(s, operation(task, 0)));
   CHECK(s.message().text.find("the run ended: ") != std::string::npos);
 }
 
 TEST_CASE("replay: a flip that breaks the mesh at operation 3 is shown as Ops reports it",
           "[viewer]") {
   const Mesh input = icosphere(1);
-  grader::Task task = three_operations(input, "broken");
-  task.operations = {edge_op(input, grader::OpKind::Split, 5),
-                     edge_op(input, grader::OpKind::Split, 20),
-                     edge_op(input, grader::OpKind::Flip, 9)};
+  const grader::Task task = with_operations({edge_op(input, grader::OpKind::Split, 5),
+                                             edge_op(input, grader::OpKind::Split, 20),
+                                             edge_op(input, grader::OpKind::Flip, 9)},
+                                            "broken");
   Session s{Mesh(input)};
   run_to_end(s, task, dgp::viewer::test::broken_track());
   CHECK(s.run()->outcome().status == RunStatus::InvariantBroken);
@@ -97,6 +108,6 @@ TEST_CASE("replay: a flip that breaks the mesh at operation 3 is shown as Ops re
   CHECK(s.run()->outcome().operations == 3);
   REQUIRE(stop_before_operation(s, task, 3));
   CHECK(s.mesh().n_vertices() == input.n_vertices() + 2);
-  CHECK(selects(s, task.operations[2]));
+  CHECK(selects(s, operation(task, 2)));
   CHECK(s.message().text.find("the run ended: op #3 flip_edge") != std::string::npos);
 }

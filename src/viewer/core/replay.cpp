@@ -13,12 +13,13 @@ namespace {
 // Operation k as the runner runs it. Ops' own operations are called directly, so that in
 // checked mode a broken invariant ends the run as Ops reports it (its elements in red);
 // the extra-credit ones go through the runner's driver, which checks them the same way.
-void run_one(Ops& ops, const grader::Task& task, std::size_t k) {
+void run_one(Ops& ops, const grader::LocalOpsTask& task, std::size_t k) {
   const grader::OperationSpec& op = task.operations[k];
   const bool through_ops = op.op == grader::OpKind::Flip || op.op == grader::OpKind::Split ||
                            op.op == grader::OpKind::Collapse || op.op == grader::OpKind::Triangulate;
   if (!through_ops) {
-    const grader::Outcome outcome = grader::run_operation(ops, ops.track(), ops.mesh(), op, task, k + 1);
+    const grader::Outcome outcome = grader::run_operation(ops, ops.track(), ops.mesh(), op,
+                                                          task.locate_tolerance, true, k + 1);
     if (outcome.status != grader::OutcomeStatus::Returned &&
         outcome.status != grader::OutcomeStatus::Refused)
       throw std::runtime_error(outcome.message);
@@ -47,17 +48,18 @@ const Algorithm& replay_algorithm(const grader::Task& task) {
   algorithm.name = "replay " + task.test;
   algorithm.description = "the operations of graded test " + task.test;
   algorithm.test_only = true;
-  algorithm.run = [task](Ops& ops, const Parameters&) {
-    for (std::size_t k = 0; k < task.operations.size(); ++k) {
+  algorithm.run = [payload = grader::local_ops_task(task)](Ops& ops, const Parameters&) {
+    for (std::size_t k = 0; k < payload.operations.size(); ++k) {
       ops.iteration(int(k + 1));
-      run_one(ops, task, k);
+      run_one(ops, payload, k);
     }
   };
   std::lock_guard lock(mutex);
   return made.emplace_back(std::move(algorithm));
 }
 
-bool stop_before_operation(Session& session, const grader::Task& task, std::size_t number) {
+bool stop_before_operation(Session& session, const grader::Task& replayed, std::size_t number) {
+  const grader::LocalOpsTask task = grader::local_ops_task(replayed);
   if (number == 0 || number > task.operations.size()) {
     session.seek(session.steps());
     return false;

@@ -1,13 +1,13 @@
 #pragma once
 // A failed graded test in the viewer: `dgp replay TEST-ID --view` writes the test's task
-// (grader/protocol.h: its operations, addressed by position) and a scene whose "replay"
+// (grader/parts/a1_local_ops.h: its operations, addressed by position) and a scene whose "replay"
 // key names it. The viewer runs the test's own operations through Ops, one iteration
 // marker before each, then stops just before the failing one with its element selected.
 
 #include <cstddef>
 #include <string>
 
-#include "grader/protocol.h"
+#include "grader/parts/a1_local_ops.h"
 #include "viewer/core/algorithms.h"
 #include "viewer/core/session.h"
 

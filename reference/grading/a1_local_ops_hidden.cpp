@@ -1,6 +1,6 @@
 // A1's hidden and after-due-date tests: instructor-only, like the rest of reference/, so
 // neither their definitions nor their data reach the student release. Compiled into the
-// judge (dgp_grader) only when this folder exists (src/grader/core.cmake).
+// judge (dgp_grader) by its name, P_hidden.cpp for part P (src/grader/core.cmake).
 
 #include "grader/catalog_helpers.h"
 #include "mesh/primitives.h"
@@ -59,7 +59,7 @@ void add_core(std::vector<TestCase>& tests) {
                O::Flip, 4, jittered_by_seed([] { return grid(150, 150); }),
                {{O::Flip, 1}, {O::Split, 1}}, 2000),
       Visibility::Hidden, 30);
-  cost.cost_factor = 1.5;
+  local_ops_spec(cost).cost_factor = 1.5;
   tests.push_back(std::move(cost));
 }
 
@@ -76,7 +76,7 @@ void add_extra(std::vector<TestCase>& tests) {
 
 }  // namespace
 
-void add_a1_hidden_tests(std::vector<TestCase>& tests) {
+void add_a1_local_ops_hidden_tests(std::vector<TestCase>& tests) {
   add_core(tests);
   add_extra(tests);
 }

@@ -1,5 +1,5 @@
 // A6's hidden tests: instructor-only, like the rest of reference/. Compiled into the judge
-// (dgp_grader) only when this file exists (src/grader/core.cmake).
+// (dgp_grader) by its name, P_hidden.cpp for part P (src/grader/core.cmake).
 
 #include "grader/catalog_helpers.h"
 #include "mesh/primitives.h"
@@ -19,7 +19,7 @@ const MeshMaker kNefertiti = fixed([] { return scene("nefertiti.off"); });
 
 }  // namespace
 
-void add_a6_hidden_tests(std::vector<TestCase>& tests) {
+void add_a6_queries_hidden_tests(std::vector<TestCase>& tests) {
   tests.push_back(
       hidden(query_test("A6.mesh.scene", "closest_point_on_mesh: 90 points around a scan",
                         TestKind::Random, 3, kNefertiti, [](const Mesh& mesh, std::uint64_t seed) {

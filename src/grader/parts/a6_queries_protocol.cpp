@@ -1,5 +1,7 @@
-// A6's part of the protocol: query items in task.json, answers and the built BVH in
-// result.json. Additive: tasks and results without them read as before.
+// Part A6's payloads (a6_queries.h): "queries" of a task, "answers" and the built "bvh" of
+// a result.
+
+#include "grader/parts/a6_queries.h"
 
 #include <array>
 #include <cmath>
@@ -116,6 +118,8 @@ std::string describe(const QueryItem& item) {
   return "?";
 }
 
+namespace {
+
 json queries_to_json(const std::vector<QueryItem>& items) {
   json list = json::array();
   for (const QueryItem& q : items) {
@@ -150,32 +154,53 @@ std::vector<QueryItem> queries_from_json(const json& j) {
   return items;
 }
 
-void answers_to_json(const RunResult& result, json& j) {
-  if (!result.answers.empty()) {
+}  // namespace
+
+void set_queries_task(Task& task, const QueriesTask& payload) {
+  task.payload["queries"] = queries_to_json(payload.queries);
+}
+
+QueriesTask queries_task(const Task& task) {
+  QueriesTask payload;
+  if (task.payload.contains("queries")) payload.queries = queries_from_json(task.payload["queries"]);
+  return payload;
+}
+
+void set_queries_result(RunResult& result, const QueriesResult& payload) {
+  if (!payload.answers.empty()) {
     json answers = json::array();
-    for (const QueryAnswer& a : result.answers) answers.push_back(answer_to_json(a));
-    j["answers"] = answers;
+    for (const QueryAnswer& a : payload.answers) answers.push_back(answer_to_json(a));
+    result.payload["answers"] = answers;
   }
-  if (result.bvh) {
+  if (payload.bvh) {
     json nodes = json::array();
-    for (std::size_t k = 0; k < result.bvh->boxes.size(); ++k) {
+    for (std::size_t k = 0; k < payload.bvh->boxes.size(); ++k) {
       json node = json::array();
-      for (double x : result.bvh->boxes[k]) node.push_back(x);
-      for (Index i : result.bvh->links[k]) node.push_back(i);
+      for (double x : payload.bvh->boxes[k]) node.push_back(x);
+      for (Index i : payload.bvh->links[k]) node.push_back(i);
       nodes.push_back(node);
     }
-    j["bvh"] = {{"nodes", nodes}, {"faces", result.bvh->faces}};
+    result.payload["bvh"] = {{"nodes", nodes}, {"faces", payload.bvh->faces}};
   }
 }
 
-void answers_from_json(const json& j, std::size_t max_answers, RunResult& result) {
-  if (j.contains("answers")) {
-    const json& answers = j["answers"];
-    if (!answers.is_array() || answers.size() > max_answers)
-      throw InvalidInput("'answers' is not an array of at most " + std::to_string(max_answers));
-    for (const json& a : answers) result.answers.push_back(answer_from_json(a));
+QueriesResult queries_result(const RunResult& result, std::size_t max_answers,
+                             const std::string& name) {
+  QueriesResult payload;
+  if (!result.stopped.empty()) return payload;
+  try {
+    const json& j = result.payload;
+    if (j.contains("answers")) {
+      const json& answers = j["answers"];
+      if (!answers.is_array() || answers.size() > max_answers)
+        throw InvalidInput("'answers' is not an array of at most " + std::to_string(max_answers));
+      for (const json& a : answers) payload.answers.push_back(answer_from_json(a));
+    }
+    if (j.contains("bvh")) payload.bvh = bvh_from_json(j["bvh"]);
+  } catch (const std::exception& error) {
+    throw IOError(name, "", std::string("garbled result: ") + error.what());
   }
-  if (j.contains("bvh")) result.bvh = bvh_from_json(j["bvh"]);
+  return payload;
 }
 
 }  // namespace dgp::grader

@@ -1,5 +1,5 @@
 // A1's visible tests (handout A1). Hidden and after-due-date tests live in
-// reference/grading/a1_hidden.cpp. A1 (core: flip, split, collapse, triangulate) is worth
+// reference/grading/a1_local_ops_hidden.cpp. A1 (core: flip, split, collapse, triangulate) is worth
 // 100 points with its hidden tests; A1x (extra credit: collapse_face, dissolve, extrude) 15.
 
 #include "assignment/track.h"
@@ -213,7 +213,7 @@ void add_extra(std::vector<TestCase>& tests) {
 
 }  // namespace
 
-void add_a1_tests(std::vector<TestCase>& tests) {
+void add_a1_local_ops_tests(std::vector<TestCase>& tests) {
   add_flip(tests);
   add_split(tests);
   add_collapse(tests);

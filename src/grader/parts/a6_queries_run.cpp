@@ -1,4 +1,4 @@
-// The runner's A6 side: each query item through the track's query functions. Everything
+// Part A6's runner side: each query item through the track's query functions. Everything
 // the student's code does becomes an answer; the judge decides what is right.
 
 #include <cmath>
@@ -6,7 +6,9 @@
 #include <limits>
 
 #include "assignment/track.h"
-#include "grader/runner_ops.h"
+#include "grader/part.h"
+#include "grader/parts/a6_queries.h"
+#include "grader/parts/parts.h"
 #include "mesh/errors.h"
 #include "mesh/geometry.h"
 
@@ -33,7 +35,7 @@ ReportedBvh report(const Bvh& bvh) {
 }
 
 QueryAnswer answer(const QueryItem& q, const Track& track, const Mesh& mesh,
-                   std::optional<Bvh>& bvh, RunResult& result) {
+                   std::optional<Bvh>& bvh, QueriesResult& result) {
   auto built = [&]() -> const Bvh& {
     if (!bvh) {
       bvh = track.build_bvh(mesh);
@@ -61,11 +63,23 @@ QueryAnswer answer(const QueryItem& q, const Track& track, const Mesh& mesh,
   return {};
 }
 
+void run(const Task& task, const Track& graded, const Track&, Mesh& mesh, RunResult& result) {
+  QueriesTask payload;
+  try {
+    payload = queries_task(task);
+  } catch (const std::exception& error) {
+    result.stopped = std::string("cannot read the task's queries: ") + error.what();
+    return;
+  }
+  set_queries_result(result, run_queries(payload, graded, mesh));
+}
+
 }  // namespace
 
-void run_queries(const Task& task, const Track& track, const Mesh& mesh, RunResult& result) {
+QueriesResult run_queries(const QueriesTask& payload, const Track& track, const Mesh& mesh) {
+  QueriesResult result;
   std::optional<Bvh> bvh;
-  for (const QueryItem& q : task.queries) {
+  for (const QueryItem& q : payload.queries) {
     QueryAnswer a;
     try {
       a = answer(q, track, mesh, bvh, result);
@@ -79,6 +93,9 @@ void run_queries(const Task& task, const Track& track, const Mesh& mesh, RunResu
     result.answers.push_back(a);
     if (a.status == OutcomeStatus::NotImplemented) break;
   }
+  return result;
 }
+
+PartRunner a6_queries_runner() { return {kQueriesPart, run}; }
 
 }  // namespace dgp::grader

@@ -1,5 +1,5 @@
 // A6's visible tests (handout A6: closest points, BVH, rays). Judged by judge_queries()
-// against the framework's queries; hidden tests in reference/grading/a6_hidden.cpp. A6 is
+// against the framework's queries; hidden tests in reference/grading/a6_queries_hidden.cpp. A6 is
 // worth 50 points with its hidden tests (40 visible).
 
 #include <algorithm>
@@ -22,13 +22,14 @@ namespace entries {
 TestCase query_test(std::string id, std::string title, TestKind kind, double points, MeshMaker mesh,
                     QueryMaker queries) {
   TestCase test;
+  test.part = kQueriesPart;
+  test.spec = QuerySpec{std::move(queries)};
   test.id = std::move(id);
   test.assignment = "A6";
   test.title = std::move(title);
   test.kind = kind;
   test.points = points;
   test.make_mesh = std::move(mesh);
-  test.make_queries = std::move(queries);
   return test;
 }
 
@@ -277,7 +278,7 @@ void add_mesh_and_bvh(std::vector<TestCase>& tests) {
                              "do not share their nearest points",
                              K::Boundary, 1, fixed(facing_grids), tie_queries));
   timing.timeout_seconds = 30;
-  timing.min_speedup = 10;
+  query_spec(timing).min_speedup = 10;
   tests.push_back(std::move(timing));
 }
 
@@ -292,7 +293,7 @@ void add_ray(std::vector<TestCase>& tests) {
                               "ray_triangle_intersect: exact rays through corners and sides, from "
                               "the triangle (t = 0), and at repeated corners",
                               K::Boundary, 1, fixed(single_triangle), drawn(140, exact_ray));
-  exact.exact_edges = true;
+  query_spec(exact).exact_edges = true;
   tests.push_back(std::move(exact));
   tests.push_back(query_test("A6.ray.scaled",
                              "ray_triangle_intersect: triangles of size 1e-6 to 1e3, far from the "
@@ -302,7 +303,7 @@ void add_ray(std::vector<TestCase>& tests) {
 
 }  // namespace
 
-void add_a6_tests(std::vector<TestCase>& tests) {
+void add_a6_queries_tests(std::vector<TestCase>& tests) {
   add_triangle(tests);
   add_mesh_and_bvh(tests);
   add_ray(tests);
