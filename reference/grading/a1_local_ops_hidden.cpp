@@ -10,7 +10,6 @@ namespace {
 
 using namespace entries;
 using K = TestKind;
-using O = OpKind;
 
 TestCase hidden(TestCase test, Visibility visibility = Visibility::Hidden, double timeout = 10) {
   test.visibility = visibility;
@@ -23,32 +22,32 @@ const MeshMaker kNefertiti = fixed([] { return scene("nefertiti.off"); });
 void add_core(std::vector<TestCase>& tests) {
   tests.push_back(
       hidden(single("A1.flip.pillow_refused", "A1",
-                    "flip_edge refuses an edge whose two faces share their third corner", O::Flip,
-                    K::Refusal, 2, fixed(pillow), on_edge(O::Flip, any_edge))));
+                    "flip_edge refuses an edge whose two faces share their third corner", local_op("flip_edge"),
+                    K::Refusal, 2, fixed(pillow), on_edge(local_op("flip_edge"), any_edge))));
   tests.push_back(
       hidden(sequence("A1.flip.random_scene", "A1", "flip_edge: 500 random flips on a scan",
-                      O::Flip, 2, kNefertiti, {{O::Flip, 1}}, 500)));
+                      local_op("flip_edge"), 2, kNefertiti, {{local_op("flip_edge"), 1}}, 500)));
   tests.push_back(hidden(
       sequence("A1.split.random_torus_quads", "A1", "split_edge: 200 random splits on a quad torus",
-               O::Split, 2, jittered_by_seed([] { return torus(8, 6); }), {{O::Split, 1}}, 200)));
+               local_op("split_edge"), 2, jittered_by_seed([] { return torus(8, 6); }), {{local_op("split_edge"), 1}}, 200)));
   tests.push_back(
       hidden(sequence("A1.split.random_scene", "A1", "split_edge: 500 random splits on a scan",
-                      O::Split, 2, kNefertiti, {{O::Split, 1}}, 500)));
+                      local_op("split_edge"), 2, kNefertiti, {{local_op("split_edge"), 1}}, 500)));
   tests.push_back(hidden(single(
-      "A1.collapse.quads", "A1", "collapse_edge: an edge between two quads", O::Collapse, K::Easy,
-      2, jittered_by_seed([] { return torus(8, 6); }), on_edge(O::Collapse, any_edge))));
+      "A1.collapse.quads", "A1", "collapse_edge: an edge between two quads", local_op("collapse_edge"), K::Easy,
+      2, jittered_by_seed([] { return torus(8, 6); }), on_edge(local_op("collapse_edge"), any_edge))));
   tests.push_back(hidden(
       sequence("A1.collapse.random_scene", "A1", "collapse_edge: 300 random collapses on a scan",
-               O::Collapse, 2, kNefertiti, {{O::Collapse, 1}}, 300),
+               local_op("collapse_edge"), 2, kNefertiti, {{local_op("collapse_edge"), 1}}, 300),
       Visibility::AfterDueDate));
   tests.push_back(hidden(sequence(
       "A1.triangulate.random_scene", "A1", "triangulate_face: 60 random faces of a polygon mesh",
-      O::Triangulate, 1, fixed([] { return scene("double-torus-example.off"); }),
-      {{O::Triangulate, 1}}, 60)));
+      local_op("triangulate_face"), 1, fixed([] { return scene("double-torus-example.off"); }),
+      {{local_op("triangulate_face"), 1}}, 60)));
   tests.push_back(hidden(sequence("A1.mixed.random_cow", "A1",
                                   "flips, splits and collapses: 2000 random operations on the cow",
-                                  O::Collapse, 2, fixed([] { return scene("cow.off"); }),
-                                  {{O::Flip, 1}, {O::Split, 1}, {O::Collapse, 1}}, 2000),
+                                  local_op("collapse_edge"), 2, fixed([] { return scene("cow.off"); }),
+                                  {{local_op("flip_edge"), 1}, {local_op("split_edge"), 1}, {local_op("collapse_edge"), 1}}, 2000),
                          Visibility::AfterDueDate, 20));
   // Cost (issue 10 §4): an operation that scans the whole mesh loses these points. Timed
   // by the judge against the reference (timing.h), so it needs the reference's runner.
@@ -56,8 +55,8 @@ void add_core(std::vector<TestCase>& tests) {
       sequence("A1.cost.random_large_grid", "A1",
                "flip_edge and split_edge: 2000 random operations on a 45k-face grid, in at "
                "most 1.5 times the reference's CPU time",
-               O::Flip, 4, jittered_by_seed([] { return grid(150, 150); }),
-               {{O::Flip, 1}, {O::Split, 1}}, 2000),
+               local_op("flip_edge"), 4, jittered_by_seed([] { return grid(150, 150); }),
+               {{local_op("flip_edge"), 1}, {local_op("split_edge"), 1}}, 2000),
       Visibility::Hidden, 30);
   local_ops_spec(cost).cost_factor = 1.5;
   tests.push_back(std::move(cost));
@@ -66,12 +65,12 @@ void add_core(std::vector<TestCase>& tests) {
 void add_extra(std::vector<TestCase>& tests) {
   tests.push_back(
       hidden(sequence("A1x.collapse_face.random_icosphere", "A1x",
-                      "collapse_face: 30 random faces of a jittered icosphere", O::CollapseFace, 1,
-                      jittered_by_seed([] { return icosphere(2); }), {{O::CollapseFace, 1}}, 30)));
+                      "collapse_face: 30 random faces of a jittered icosphere", local_op("collapse_face"), 1,
+                      jittered_by_seed([] { return icosphere(2); }), {{local_op("collapse_face"), 1}}, 30)));
   tests.push_back(hidden(
       sequence("A1x.extrude.random_torus", "A1x",
-               "extrude_face: 10 random faces of a quad torus, each ring moved out", O::Extrude, 1,
-               jittered_by_seed([] { return torus(8, 6); }), {{O::Extrude, 1}}, 10)));
+               "extrude_face: 10 random faces of a quad torus, each ring moved out", local_op("extrude_face"), 1,
+               jittered_by_seed([] { return torus(8, 6); }), {{local_op("extrude_face"), 1}}, 10)));
 }
 
 }  // namespace

@@ -133,16 +133,15 @@ int dissolve_rule(Halfedge h) {
 
 }  // namespace
 
-int refusal_rule(const Mesh& mesh, OpKind op, Index h) {
+int refusal_rule(const Mesh& mesh, LocalOp op, Index h) {
   const Halfedge halfedge = mesh.halfedge(h);
-  switch (op) {
-    case OpKind::Flip: return flip_rule(halfedge);
-    case OpKind::Split: return split_rule(halfedge);
-    case OpKind::Collapse: return collapse_rule(halfedge);
-    case OpKind::Triangulate: return triangulate_rule(halfedge);
-    case OpKind::Dissolve: return dissolve_rule(halfedge);
-    default: return 0;  // extrude refuses nothing; collapse_face's rules are unnumbered
-  }
+  const std::string_view name = op->name;
+  if (name == "flip_edge") return flip_rule(halfedge);
+  if (name == "split_edge") return split_rule(halfedge);
+  if (name == "collapse_edge") return collapse_rule(halfedge);
+  if (name == "triangulate_face") return triangulate_rule(halfedge);
+  if (name == "dissolve_edge") return dissolve_rule(halfedge);
+  return 0;  // extrude refuses nothing; collapse_face's rules are unnumbered
 }
 
 }  // namespace dgp::grader

@@ -24,7 +24,7 @@ using OperationMaker =
 TestCase with_handle_rounds(TestCase test);
 
 // A test of one fixed operation, chosen on the input by `choose`, in handle-choice rounds.
-inline TestCase single(std::string id, std::string assignment, std::string title, OpKind op,
+inline TestCase single(std::string id, std::string assignment, std::string title, LocalOp op,
                        TestKind kind, double points, MeshMaker mesh,
                        std::function<OperationSpec(const Mesh&, std::uint64_t)> choose) {
   LocalOpsSpec spec;
@@ -43,8 +43,8 @@ inline TestCase single(std::string id, std::string assignment, std::string title
 }
 
 // A seeded random sequence of `count` operations drawn from `mix`.
-inline TestCase sequence(std::string id, std::string assignment, std::string title, OpKind op,
-                         double points, MeshMaker mesh, std::vector<std::pair<OpKind, double>> mix,
+inline TestCase sequence(std::string id, std::string assignment, std::string title, LocalOp op,
+                         double points, MeshMaker mesh, std::vector<std::pair<LocalOp, double>> mix,
                          std::size_t count) {
   LocalOpsSpec spec;
   spec.op = op;
@@ -60,14 +60,14 @@ inline TestCase sequence(std::string id, std::string assignment, std::string tit
 }
 
 // `op` on an edge accepted by `accept`, picked by the seed.
-inline auto on_edge(OpKind op, std::function<bool(Edge)> accept) {
+inline auto on_edge(LocalOp op, std::function<bool(Edge)> accept) {
   return [op, accept = std::move(accept)](const Mesh& mesh, std::uint64_t seed) {
     return edge_operation(op, mesh, seed, accept);
   };
 }
 
 // `op` on a face reached through a halfedge accepted by `accept`.
-inline auto on_face(OpKind op, std::function<bool(Halfedge)> accept) {
+inline auto on_face(LocalOp op, std::function<bool(Halfedge)> accept) {
   return [op, accept = std::move(accept)](const Mesh& mesh, std::uint64_t seed) {
     return face_operation(op, mesh, seed, accept);
   };

@@ -22,12 +22,12 @@ Mesh from_soup(std::vector<glm::dvec3> positions, std::initializer_list<std::vec
   return mesh_from_soup(soup);
 }
 
-OperationSpec spec(OpKind op, Halfedge h) {
+OperationSpec spec(LocalOp op, Halfedge h) {
   OperationSpec result;
   result.op = op;
   result.from = h.vertex().position();
   result.to = h.tip().position();
-  if (op == OpKind::Extrude && h.face()) result.offset = extrude_offset(h.face());
+  if (op == local_op("extrude_face") && h.face()) result.offset = extrude_offset(h.face());
   return result;
 }
 
@@ -44,7 +44,7 @@ bool addressable(const Mesh& mesh, Halfedge h) {
          locate_vertex(mesh, h.tip().position(), 1e-12) == h.tip().index();
 }
 
-OpKind draw_op(const RandomSequence& sequence, std::mt19937_64& random) {
+LocalOp draw_op(const RandomSequence& sequence, std::mt19937_64& random) {
   double total = 0;
   for (const auto& [op, weight] : sequence.mix) total += weight;
   double x = std::uniform_real_distribution<double>(0, total)(random);
@@ -57,7 +57,7 @@ OpKind draw_op(const RandomSequence& sequence, std::mt19937_64& random) {
 
 // A random halfedge for `op`: of a random live face for face operations, else the even
 // halfedge of a random live edge. Null when the mesh has none that can be addressed.
-Halfedge draw_target(Mesh& mesh, OpKind op, std::mt19937_64& random) {
+Halfedge draw_target(Mesh& mesh, LocalOp op, std::mt19937_64& random) {
   for (int attempt = 0; attempt < 20; ++attempt) {
     Halfedge h;
     if (takes_face(op)) {
@@ -211,7 +211,7 @@ Mesh hexagon_with_outer_chord() {
 
 Mesh canonical(const Mesh& mesh) { return mesh_from_soup(to_soup(mesh)); }
 
-OperationSpec edge_operation(OpKind op, const Mesh& mesh, std::uint64_t seed,
+OperationSpec edge_operation(LocalOp op, const Mesh& mesh, std::uint64_t seed,
                              const std::function<bool(Edge)>& accept) {
   std::vector<Edge> edges;
   for (Edge e : mesh.edges()) {
@@ -220,7 +220,7 @@ OperationSpec edge_operation(OpKind op, const Mesh& mesh, std::uint64_t seed,
   return spec(op, pick(edges, seed, "edge").halfedge());
 }
 
-OperationSpec face_operation(OpKind op, const Mesh& mesh, std::uint64_t seed,
+OperationSpec face_operation(LocalOp op, const Mesh& mesh, std::uint64_t seed,
                              const std::function<bool(Halfedge)>& accept) {
   std::vector<Halfedge> halfedges;
   for (Halfedge h : mesh.halfedges()) {
@@ -229,7 +229,7 @@ OperationSpec face_operation(OpKind op, const Mesh& mesh, std::uint64_t seed,
   return spec(op, pick(halfedges, seed, "face"));
 }
 
-OperationSpec operation_between(OpKind op, const Mesh& mesh, Index a, Index b) {
+OperationSpec operation_between(LocalOp op, const Mesh& mesh, Index a, Index b) {
   for (Halfedge h : mesh.vertex(a).outgoing()) {
     if (h.tip().index() == b) return spec(op, h);
   }
@@ -250,12 +250,11 @@ std::vector<OperationSpec> random_operations(const Mesh& input, const RandomSequ
   std::mt19937_64 random(seed);
   std::vector<OperationSpec> operations;
   for (std::size_t k = 0; k < sequence.count; ++k) {
-    const OpKind op = draw_op(sequence, random);
+    const LocalOp op = draw_op(sequence, random);
     const Halfedge h = draw_target(mesh, op, random);
     if (!h) break;
     operations.push_back(spec(op, h));
-    const Outcome outcome = run_operation(ops, track, mesh, operations.back(), 1e-12,
-                                          /*checked=*/true, k + 1);
+    const Outcome outcome = run_operation(ops, mesh, operations.back(), 1e-12, k + 1);
     if (outcome.status != OutcomeStatus::Returned && outcome.status != OutcomeStatus::Refused)
       throw Error("random_operations: the " + std::string(track.name) +
                   " track failed: " + outcome.message);

@@ -50,12 +50,12 @@ Mesh canonical(const Mesh& mesh);
 
 // Operation choosers: `op` on the edge (or the face left of the halfedge) that satisfies
 // `accept`, picked by `seed` among all that do. \throw InvalidInput when none does.
-OperationSpec edge_operation(OpKind op, const Mesh& mesh, std::uint64_t seed,
+OperationSpec edge_operation(LocalOp op, const Mesh& mesh, std::uint64_t seed,
                              const std::function<bool(Edge)>& accept);
-OperationSpec face_operation(OpKind op, const Mesh& mesh, std::uint64_t seed,
+OperationSpec face_operation(LocalOp op, const Mesh& mesh, std::uint64_t seed,
                              const std::function<bool(Halfedge)>& accept);
 // The operation on the halfedge between the vertices at soup indices a and b of `mesh`.
-OperationSpec operation_between(OpKind op, const Mesh& mesh, Index a, Index b);
+OperationSpec operation_between(LocalOp op, const Mesh& mesh, Index a, Index b);
 
 // Edge predicates.
 bool is_interior_edge(Edge e);  // not boundary, neither endpoint on the boundary

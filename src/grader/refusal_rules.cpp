@@ -7,26 +7,26 @@ namespace dgp::grader {
 
 const std::vector<RefusalRule>& refusal_rules() {
   static const std::vector<RefusalRule> rules = {
-      {OpKind::Flip, 1, "a boundary edge"},
-      {OpKind::Flip, 2, "the two far corners are one vertex"},
-      {OpKind::Flip, 3, "the far corners are already joined by an edge"},
-      {OpKind::Flip, 4, "a new face would visit a vertex twice"},
-      {OpKind::Split, 1, "two triangles next to the edge with the same third corner (a pillow)"},
-      {OpKind::Collapse, 1, "a lone triangle next to the edge"},
-      {OpKind::Collapse, 2, "two triangles next to the edge with the same third corner"},
-      {OpKind::Collapse, 3, "the link condition"},
-      {OpKind::Collapse, 4, "both endpoints on the boundary, the edge interior"},
-      {OpKind::Collapse, 5, "the collapse would leave a pillow (two faces glued along all their edges)"},
-      {OpKind::Collapse, 6, "the faces across a vanishing triangle's other edges are one face"},
-      {OpKind::Collapse, 7, "a face not next to the edge holds both endpoints"},
-      {OpKind::Triangulate, 1, "a fan edge already exists"},
-      {OpKind::Dissolve, 1, "a boundary edge"},
-      {OpKind::Dissolve, 2, "the two faces share a vertex besides the endpoints"},
+      {local_op("flip_edge"), 1, "a boundary edge"},
+      {local_op("flip_edge"), 2, "the two far corners are one vertex"},
+      {local_op("flip_edge"), 3, "the far corners are already joined by an edge"},
+      {local_op("flip_edge"), 4, "a new face would visit a vertex twice"},
+      {local_op("split_edge"), 1, "two triangles next to the edge with the same third corner (a pillow)"},
+      {local_op("collapse_edge"), 1, "a lone triangle next to the edge"},
+      {local_op("collapse_edge"), 2, "two triangles next to the edge with the same third corner"},
+      {local_op("collapse_edge"), 3, "the link condition"},
+      {local_op("collapse_edge"), 4, "both endpoints on the boundary, the edge interior"},
+      {local_op("collapse_edge"), 5, "the collapse would leave a pillow (two faces glued along all their edges)"},
+      {local_op("collapse_edge"), 6, "the faces across a vanishing triangle's other edges are one face"},
+      {local_op("collapse_edge"), 7, "a face not next to the edge holds both endpoints"},
+      {local_op("triangulate_face"), 1, "a fan edge already exists"},
+      {local_op("dissolve_edge"), 1, "a boundary edge"},
+      {local_op("dissolve_edge"), 2, "the two faces share a vertex besides the endpoints"},
   };
   return rules;
 }
 
-std::string rule_text(OpKind op, int number) {
+std::string rule_text(LocalOp op, int number) {
   for (const RefusalRule& rule : refusal_rules())
     if (rule.op == op && rule.number == number)
       return "rule " + std::to_string(number) + ": " + rule.text;
@@ -37,7 +37,7 @@ std::string rule_text(OpKind op, int number) {
 bool has_refusal_classifier() { return true; }
 #else
 bool has_refusal_classifier() { return false; }
-int refusal_rule(const Mesh&, OpKind, Index) { return 0; }
+int refusal_rule(const Mesh&, LocalOp, Index) { return 0; }
 #endif
 
 std::string expected_refusal(const TestCase& test, const Mesh& input, const Expected& expected,

@@ -15,7 +15,7 @@
 namespace dgp::grader {
 
 struct RefusalRule {
-  OpKind op;
+  LocalOp op;
   int number;        // as in local_ops.h: flip (1)-(4), collapse (1)-(7), ...
   const char* text;  // "the link condition"
 };
@@ -24,12 +24,12 @@ struct RefusalRule {
 const std::vector<RefusalRule>& refusal_rules();
 
 // "rule 3: the link condition"; "" for a number the table does not hold [O(rules)].
-std::string rule_text(OpKind op, int number);
+std::string rule_text(LocalOp op, int number);
 
 // The rule by which the contract refuses `op` on `mesh`, addressed at halfedge h (the
 // runner's address_operation); 0 when it refuses by none, or when this build has no
 // classifier [O(degrees)].
-int refusal_rule(const Mesh& mesh, OpKind op, Index h);
+int refusal_rule(const Mesh& mesh, LocalOp op, Index h);
 
 // True when this build has the classifier (the instructor's tree and the autograder).
 bool has_refusal_classifier();

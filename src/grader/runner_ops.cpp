@@ -23,79 +23,32 @@ std::string point(const glm::dvec3& p) {
   return out.str();
 }
 
-// The result of one call, whatever its element type.
-template <class Handle>
-Outcome returned(const Mesh& mesh, const std::optional<Handle>& result) {
+// The live vertices of face f, walking raw records with bounds checks (the mesh may be
+// broken): at most 1000.
+std::vector<Index> face_corners(const Mesh& mesh, Index f) {
+  std::vector<Index> corners;
+  if (f >= mesh.face_slots() || mesh.face_halfedge(f) == kErased) return corners;
+  const Index start = mesh.face_halfedge(f);
+  Index h = start;
+  for (int steps = 0; in_range(mesh, h) && steps < 1000; ++steps) {
+    if (is_live_vertex(mesh, mesh.halfedge_record(h).vertex))
+      corners.push_back(mesh.halfedge_record(h).vertex);
+    h = mesh.halfedge_record(h).next;
+    if (h == start) break;
+  }
+  return corners;
+}
+
+Outcome dispatch(Ops& ops, Mesh& mesh, const OperationSpec& op, Index h) {
+  const std::optional<ElementRef> result = apply_operation(ops, op, h);
   Outcome outcome;
   if (!result) {
     outcome.status = OutcomeStatus::Refused;
     return outcome;
   }
-  if (result->mesh() != &mesh) {
-    outcome.status = OutcomeStatus::Stopped;
-    outcome.message = "returned a null handle or a handle of another mesh";
-    return outcome;
-  }
-  outcome.element = ReturnedElement{Handle::kind, result->index(),
-                                    element_positions(mesh, Handle::kind, result->index())};
+  outcome.element = ReturnedElement{result->kind, result->index,
+                                    element_positions(mesh, result->kind, result->index)};
   return outcome;
-}
-
-// Checks what Ops checks, for the operations Ops does not dispatch: a refusal left the
-// mesh unchanged, and a returned result is valid. "" when all is well.
-std::string check_direct(const Mesh& before, const Mesh& after, const Outcome& outcome,
-                         const std::string& call) {
-  if (outcome.status == OutcomeStatus::Refused) {
-    const std::string difference = first_raw_difference(before, after);
-    if (!difference.empty()) return call + " refused but changed the mesh: " + difference;
-    return "";
-  }
-  const ValidationReport report = validate(after);
-  if (report.ok()) return "";
-  return call + " broke " + report.violations.front().to_string();
-}
-
-template <class Function, class Handle>
-Outcome call_direct(Mesh& mesh, Function* function, Handle target, bool checked,
-                    const std::string& call) {
-  std::optional<Mesh> before = checked ? std::optional<Mesh>(mesh) : std::nullopt;
-  Outcome outcome = returned(mesh, function(mesh, target));
-  if (before && outcome.status != OutcomeStatus::Stopped) {
-    if (std::string broken = check_direct(*before, mesh, outcome, call); !broken.empty()) {
-      outcome = Outcome{OutcomeStatus::Stopped, std::nullopt, broken,
-                        OpsStopped::Reason::InvariantBroken};
-    }
-  }
-  return outcome;
-}
-
-void move_ring(Mesh& mesh, Index f, const glm::dvec3& offset) {
-  if (offset == glm::dvec3(0.0)) return;
-  for (Vertex v : mesh.face(f).vertices()) v.set_position(v.position() + offset);
-}
-
-Outcome dispatch(Ops& ops, const Track& track, Mesh& mesh, const OperationSpec& op, Index h,
-                 const std::string& call, bool checked) {
-  const Edge e = mesh.halfedge(h).edge();
-  const Face f = mesh.halfedge(h).face();
-  switch (op.op) {
-    case OpKind::Flip: return returned(mesh, ops.flip(e));
-    case OpKind::Split: return returned(mesh, ops.split(e));
-    case OpKind::Collapse: return returned(mesh, ops.collapse(e));
-    case OpKind::Triangulate: return returned(mesh, ops.triangulate(f));
-    case OpKind::CollapseFace: return call_direct(mesh, track.collapse_face, f, checked, call);
-    case OpKind::Dissolve: return call_direct(mesh, track.dissolve_edge, e, checked, call);
-    case OpKind::Extrude: {
-      Outcome outcome = call_direct(mesh, track.extrude_face, f, checked, call);
-      if (outcome.element) {
-        move_ring(mesh, outcome.element->index, op.offset);
-        outcome.element->positions =
-            element_positions(mesh, ElementKind::Face, outcome.element->index);
-      }
-      return outcome;
-    }
-  }
-  return {OutcomeStatus::Stopped, std::nullopt, "unknown operation"};
 }
 
 // Swaps the two halfedges of edge e (records 2e and 2e+1) and every link to them, so that
@@ -154,6 +107,19 @@ Outcome stopped(std::string message) {
 }
 
 }  // namespace
+
+std::optional<ElementRef> apply_operation(Ops& ops, const OperationSpec& op, Index h) {
+  Mesh& mesh = ops.mesh();
+  const Halfedge x = mesh.halfedge(h);
+  const ElementRef target = takes_face(op.op) ? ElementRef{ElementKind::Face, x.face().index()}
+                                              : ElementRef{ElementKind::Edge, x.edge().index()};
+  const std::optional<ElementRef> result = ops.apply(op.op->name, target);
+  if (result && result->kind == ElementKind::Face && op.offset != glm::dvec3(0.0)) {
+    for (Index v : face_corners(mesh, result->index))
+      ops.move(mesh.vertex(v), mesh.vertex_position(v) + op.offset);
+  }
+  return result;
+}
 
 std::optional<Index> locate_vertex(const Mesh& mesh, const glm::dvec3& p, double tolerance) {
   // Plain arithmetic on the raw array: this scan dominates long sequences in Debug builds.
@@ -234,14 +200,14 @@ std::optional<Index> address_operation(Mesh& mesh, const OperationSpec& op, doub
   return h;
 }
 
-Outcome run_operation(Ops& ops, const Track& track, Mesh& mesh, const OperationSpec& op,
-                      double locate_tolerance, bool checked, std::size_t number) {
-  const std::string call = "op #" + std::to_string(number) + " " + function_name(op.op);
+Outcome run_operation(Ops& ops, Mesh& mesh, const OperationSpec& op, double locate_tolerance,
+                      std::size_t number) {
+  const std::string call = "op #" + std::to_string(number) + " " + std::string(op.op->name);
   try {
     std::string why;
     const std::optional<Index> h = address_operation(mesh, op, locate_tolerance, why);
     if (!h) return stopped("cannot " + describe(op) + ": " + why);
-    return dispatch(ops, track, mesh, op, *h, call, checked);
+    return dispatch(ops, mesh, op, *h);
   } catch (const NotImplemented& error) {
     return {OutcomeStatus::NotImplemented, std::nullopt, error.what()};
   } catch (const OpsStopped& error) {

@@ -1,6 +1,6 @@
 #pragma once
 // The runner's single operation: finding the addressed edge or face by position, calling
-// the track's function, and turning whatever happens into an Outcome.
+// the local operation through Ops, and turning whatever happens into an Outcome.
 
 #include <optional>
 
@@ -27,10 +27,14 @@ std::optional<Index> address_operation(Mesh& mesh, const OperationSpec& op, doub
 // corners (at most 1000); empty when the index is out of range or erased.
 std::vector<glm::dvec3> element_positions(const Mesh& mesh, ElementKind kind, Index index);
 
-// Runs one operation, addressed within `locate_tolerance`; `number` (from 1) names it in
-// messages; with `checked`, the operations Ops does not dispatch are checked here as Ops
-// checks its own. Never throws.
-Outcome run_operation(Ops& ops, const Track& track, Mesh& mesh, const OperationSpec& op,
-                      double locate_tolerance, bool checked, std::size_t number);
+// The operation on the element halfedge h addresses (address_operation), by its name
+// through ops.apply(); an extrude's new ring then moves by op.offset (ops.move). \throw
+// what Ops throws (OpsStopped, the track's exceptions).
+std::optional<ElementRef> apply_operation(Ops& ops, const OperationSpec& op, Index h);
+
+// Runs one operation, addressed within `locate_tolerance`, through ops.apply() (checked
+// when `ops` is); `number` (from 1) names it in messages. Never throws.
+Outcome run_operation(Ops& ops, Mesh& mesh, const OperationSpec& op, double locate_tolerance,
+                      std::size_t number);
 
 }  // namespace dgp::grader

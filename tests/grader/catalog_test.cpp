@@ -43,21 +43,22 @@ TEST_CASE("catalog ids are unique, well formed and name their assignment", "[gra
 }
 
 TEST_CASE("every A1 operation has easy, boundary, refusal and random tests", "[grader][catalog]") {
-  std::map<OpKind, std::set<TestKind>> kinds;
+  std::map<LocalOp, std::set<TestKind>> kinds;
   for (const TestCase& test : catalog()) {
     if (is_local_ops_test(test)) kinds[local_ops_spec(test).op].insert(test.kind);
   }
   using K = TestKind;
   const std::set<K> all = {K::Easy, K::Boundary, K::Refusal, K::Random};
-  CHECK(kinds[OpKind::Flip] == all);
-  CHECK(kinds[OpKind::Collapse] == all);
-  CHECK(kinds[OpKind::Triangulate] == all);
-  CHECK(kinds[OpKind::Split] == all);
-  for (OpKind op : {OpKind::CollapseFace, OpKind::Dissolve, OpKind::Extrude}) {
-    INFO(to_string(op));
+  CHECK(kinds[local_op("flip_edge")] == all);
+  CHECK(kinds[local_op("collapse_edge")] == all);
+  CHECK(kinds[local_op("triangulate_face")] == all);
+  CHECK(kinds[local_op("split_edge")] == all);
+  for (LocalOp op :
+       {local_op("collapse_face"), local_op("dissolve_edge"), local_op("extrude_face")}) {
+    INFO(op->name);
     CHECK(kinds[op].count(K::Easy) == 1);
     CHECK((kinds[op].count(K::Refusal) + kinds[op].count(K::Boundary)) >= 1);
-    if (has_hidden_tests() || op == OpKind::Dissolve) CHECK(kinds[op].count(K::Random) == 1);
+    if (has_hidden_tests() || op == local_op("dissolve_edge")) CHECK(kinds[op].count(K::Random) == 1);
   }
 }
 

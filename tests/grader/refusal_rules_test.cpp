@@ -24,33 +24,31 @@ bool contains(const std::string& text, const std::string& part) {
 
 // Does the reference refuse `op` at halfedge h? It runs on a copy; for a face operation
 // the face's halfedge is h first, as the runner sets it.
-bool reference_refuses(const Mesh& mesh, OpKind op, Index h) {
+bool reference_refuses(const Mesh& mesh, LocalOp op, Index h) {
   Mesh copy = mesh;
   const Halfedge x = copy.halfedge(h);
-  const Track& reference = reference_track();
-  switch (op) {
-    case OpKind::Flip: return !reference.flip_edge(copy, x.edge());
-    case OpKind::Split: return !reference.split_edge(copy, x.edge());
-    case OpKind::Collapse: return !reference.collapse_edge(copy, x.edge());
-    case OpKind::Dissolve: return !reference.dissolve_edge(copy, x.edge());
-    default: x.face().set_halfedge(x); return !reference.triangulate_face(copy, x.face());
-  }
+  if (takes_face(op)) x.face().set_halfedge(x);
+  OpsOptions options;
+  options.track = &reference_track();
+  Ops ops(copy, options);
+  return !ops.apply(op->name, takes_face(op) ? ElementRef{ElementKind::Face, x.face().index()}
+                                             : ElementRef{ElementKind::Edge, x.edge().index()});
 }
 
 }  // namespace
 
 TEST_CASE("refusal rules: one table, numbered from 1 per operation", "[grader][refusal]") {
-  std::map<OpKind, int> last;
+  std::map<LocalOp, int> last;
   for (const RefusalRule& rule : refusal_rules()) {
     CHECK(rule.number == last[rule.op] + 1);
     last[rule.op] = rule.number;
   }
-  CHECK(last[OpKind::Flip] == 4);
-  CHECK(last[OpKind::Collapse] == 7);
-  CHECK(rule_text(OpKind::Collapse, 3) == "rule 3: the link condition");
-  CHECK(rule_text(OpKind::Collapse, 8).empty());
-  CHECK(rule_text(OpKind::Split, 2).empty());
-  CHECK(!rule_text(OpKind::Split, 1).empty());
+  CHECK(last[local_op("flip_edge")] == 4);
+  CHECK(last[local_op("collapse_edge")] == 7);
+  CHECK(rule_text(local_op("collapse_edge"), 3) == "rule 3: the link condition");
+  CHECK(rule_text(local_op("collapse_edge"), 8).empty());
+  CHECK(rule_text(local_op("split_edge"), 2).empty());
+  CHECK(!rule_text(local_op("split_edge"), 1).empty());
 }
 
 TEST_CASE("refusal rules: the classifier names a rule exactly when the reference refuses",
@@ -63,31 +61,31 @@ TEST_CASE("refusal rules: the classifier names a rule exactly when the reference
       {"pillow", pillow()}, {"cut quad pillow", cut_quad_pillow()},
       {"partly triangulated grid", partly_triangulated_grid()}, {"octahedron", octahedron()}};
   std::mt19937_64 rng(7);
-  std::map<std::pair<OpKind, int>, int> seen;
+  std::map<std::pair<LocalOp, int>, int> seen;
   for (const auto& [name, start] : meshes) {
     Mesh mesh = start;
     for (int step = 0; step < 300; ++step) {
       const Index h = Index(std::uniform_int_distribution<std::size_t>(0, mesh.n_halfedges() - 1)(rng));
-      const OpKind op = std::array{OpKind::Flip, OpKind::Collapse, OpKind::Dissolve,
-                                   OpKind::Triangulate, OpKind::Split}[step % 5];
-      if (op == OpKind::Triangulate && mesh.halfedge(h).is_boundary()) continue;
-      if (op == OpKind::Dissolve && mesh.halfedge(h).is_boundary()) continue;  // its twin's face
+      const LocalOp op = std::array{local_op("flip_edge"), local_op("collapse_edge"), local_op("dissolve_edge"),
+                                   local_op("triangulate_face"), local_op("split_edge")}[step % 5];
+      if (op == local_op("triangulate_face") && mesh.halfedge(h).is_boundary()) continue;
+      if (op == local_op("dissolve_edge") && mesh.halfedge(h).is_boundary()) continue;  // its twin's face
       const int rule = refusal_rule(mesh, op, h);
-      INFO(name << ", step " << step << ", " << to_string(op) << " at h" << h << ": rule " << rule);
+      INFO(name << ", step " << step << ", " << op->name << " at h" << h << ": rule " << rule);
       CHECK((rule != 0) == reference_refuses(mesh, op, h));
       ++seen[{op, rule}];
       // Keep the mesh changing so later steps see other neighbourhoods.
-      if (op == OpKind::Flip && rule == 0) reference_track().flip_edge(mesh, mesh.halfedge(h).edge());
+      if (op == local_op("flip_edge") && rule == 0) reference_track().flip_edge(mesh, mesh.halfedge(h).edge());
     }
   }
   for (const auto& [key, count] : seen)
-    UNSCOPED_INFO(to_string(key.first) << " rule " << key.second << ": " << count);
-  CHECK(seen[{OpKind::Flip, 1}] > 0);
-  CHECK(seen[{OpKind::Flip, 3}] > 0);
-  CHECK(seen[{OpKind::Collapse, 3}] + seen[{OpKind::Collapse, 2}] > 0);
-  CHECK(seen[{OpKind::Collapse, 0}] > 0);
-  CHECK(seen[{OpKind::Collapse, 5}] > 0);
-  CHECK(seen[{OpKind::Split, 1}] > 0);
+    UNSCOPED_INFO(key.first->name << " rule " << key.second << ": " << count);
+  CHECK(seen[{local_op("flip_edge"), 1}] > 0);
+  CHECK(seen[{local_op("flip_edge"), 3}] > 0);
+  CHECK(seen[{local_op("collapse_edge"), 3}] + seen[{local_op("collapse_edge"), 2}] > 0);
+  CHECK(seen[{local_op("collapse_edge"), 0}] > 0);
+  CHECK(seen[{local_op("collapse_edge"), 5}] > 0);
+  CHECK(seen[{local_op("split_edge"), 1}] > 0);
 }
 
 TEST_CASE("refusal rules: a missed refusal names its rule in the feedback", "[grader][refusal]") {

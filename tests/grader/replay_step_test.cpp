@@ -33,7 +33,7 @@ struct Splits {
     payload.locate_tolerance = locate_tolerance(input);
     for (Index e : {0, 10, 20, 30, 40, 50, 60, 70}) {
       const Halfedge h = input.edge(e).halfedge();
-      payload.operations.push_back({OpKind::Split, h.vertex().position(), h.tip().position(), {}, {}});
+      payload.operations.push_back({local_op("split_edge"), h.vertex().position(), h.tip().position(), {}, {}});
     }
     set_local_ops_task(task, payload);
     expected.operations = payload.operations;

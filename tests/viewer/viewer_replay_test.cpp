@@ -14,7 +14,7 @@ using namespace dgp::viewer;
 
 namespace {
 
-grader::OperationSpec edge_op(const Mesh& mesh, grader::OpKind kind, Index e) {
+grader::OperationSpec edge_op(const Mesh& mesh, grader::LocalOp kind, Index e) {
   const Halfedge h = mesh.edge(e).halfedge();
   return {kind, h.vertex().position(), h.tip().position(), glm::dvec3(0.0), {}};
 }
@@ -31,9 +31,9 @@ grader::Task with_operations(std::vector<grader::OperationSpec> operations,
 }
 
 grader::Task three_operations(const Mesh& mesh, const std::string& track) {
-  return with_operations({edge_op(mesh, grader::OpKind::Flip, 0),
-                          edge_op(mesh, grader::OpKind::Split, 5),
-                          edge_op(mesh, grader::OpKind::Flip, 9)},
+  return with_operations({edge_op(mesh, grader::local_op("flip_edge"), 0),
+                          edge_op(mesh, grader::local_op("split_edge"), 5),
+                          edge_op(mesh, grader::local_op("flip_edge"), 9)},
                          track);
 }
 
@@ -97,9 +97,9 @@ TEST_CASE("replay: a failing operation ends the run with the runner's message", 
 TEST_CASE("replay: a flip that breaks the mesh at operation 3 is shown as Ops reports it",
           "[viewer]") {
   const Mesh input = icosphere(1);
-  const grader::Task task = with_operations({edge_op(input, grader::OpKind::Split, 5),
-                                             edge_op(input, grader::OpKind::Split, 20),
-                                             edge_op(input, grader::OpKind::Flip, 9)},
+  const grader::Task task = with_operations({edge_op(input, grader::local_op("split_edge"), 5),
+                                             edge_op(input, grader::local_op("split_edge"), 20),
+                                             edge_op(input, grader::local_op("flip_edge"), 9)},
                                             "broken");
   Session s{Mesh(input)};
   run_to_end(s, task, dgp::viewer::test::broken_track());

@@ -15,6 +15,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "assignment/functions.h"
 #include "assignment/ops.h"
 #include "grader/protocol.h"
 #include "mesh/handles.h"
@@ -23,13 +24,13 @@ namespace dgp::grader {
 
 struct TestCase;
 
-// The A1 local operations a task can ask for, in the order of track.h.
-enum class OpKind { Flip, Split, Collapse, Triangulate, CollapseFace, Dissolve, Extrude };
-const char* to_string(OpKind op);      // "flip", "split", ..., as in `dgp apply`
-const char* function_name(OpKind op);  // "flip_edge", "split_edge", ...
-bool takes_face(OpKind op);            // triangulate, collapse_face, extrude
-// \throw InvalidInput for an unknown name.
-OpKind op_kind_named(std::string_view name);
+// A local operation a task can ask for: an entry of the assignment table (functions.h),
+// named in task.json by its short name ("flip", "collapse_face", as `dgp apply` names it).
+using LocalOp = const FunctionInfo*;
+// The local operation called `name` ("flip_edge" or "flip"). \throw InvalidInput naming
+// the local operations, for anything else.
+LocalOp local_op(std::string_view name);
+bool takes_face(LocalOp op);  // its element is a face (triangulate, collapse_face, extrude)
 
 // One operation. An edge operation runs on the edge joining the vertices at `from` and
 // `to`; a face operation runs on the face left of the halfedge from -> to, which the runner
@@ -46,7 +47,7 @@ struct HandleChoice {
 };
 
 struct OperationSpec {
-  OpKind op = OpKind::Flip;
+  LocalOp op = nullptr;
   glm::dvec3 from{0.0};
   glm::dvec3 to{0.0};
   glm::dvec3 offset{0.0};
@@ -80,13 +81,13 @@ const char* to_string(OpsStopped::Reason reason);  // "invariant_broken", ...
 // uniformly, with an operation drawn from `mix` by weight. The judge draws them while
 // running the reference, so later operations address elements that exist by then.
 struct RandomSequence {
-  std::vector<std::pair<OpKind, double>> mix;  // operation, weight
+  std::vector<std::pair<LocalOp, double>> mix;  // operation, weight
   std::size_t count = 0;                       // 0: the test's operations are fixed
 };
 
 // What an A1 test holds beside the framework's TestCase fields.
 struct LocalOpsSpec {
-  OpKind op = OpKind::Flip;  // the operation graded
+  LocalOp op = nullptr;  // the operation graded
   // Fixed operations chosen on the input (unused when `random.count` > 0).
   std::function<std::vector<OperationSpec>(const Mesh& input, std::uint64_t seed)> make_operations;
   RandomSequence random;

@@ -14,21 +14,6 @@ namespace {
 
 using nlohmann::json;
 
-struct OpName {
-  OpKind op;
-  const char* name;
-  const char* function;
-  bool face;
-};
-constexpr std::array<OpName, 7> kOps = {
-    {{OpKind::Flip, "flip", "flip_edge", false},
-     {OpKind::Split, "split", "split_edge", false},
-     {OpKind::Collapse, "collapse", "collapse_edge", false},
-     {OpKind::Triangulate, "triangulate", "triangulate_face", true},
-     {OpKind::CollapseFace, "collapse_face", "collapse_face", true},
-     {OpKind::Dissolve, "dissolve", "dissolve_edge", false},
-     {OpKind::Extrude, "extrude", "extrude_face", true}}};
-
 constexpr std::array<const char*, 3> kStopReasons = {"invariant_broken", "cancelled",
                                                      "budget_exhausted"};
 
@@ -69,32 +54,22 @@ OpsStopped::Reason stop_reason_named(const std::string& name) {
 
 const char* to_string(OpsStopped::Reason reason) { return kStopReasons[std::size_t(reason)]; }
 
-const char* to_string(OpKind op) { return kOps[std::size_t(op)].name; }
-const char* function_name(OpKind op) { return kOps[std::size_t(op)].function; }
-bool takes_face(OpKind op) { return kOps[std::size_t(op)].face; }
+LocalOp local_op(std::string_view name) { return &local_operation(name); }
 
-OpKind op_kind_named(std::string_view name) {
-  for (const OpName& entry : kOps) {
-    if (name == entry.name) return entry.op;
-  }
-  throw InvalidInput("op_kind_named: unknown operation '" + std::string(name.substr(0, 40)) + "'");
-}
+bool takes_face(LocalOp op) { return op->element == kind_name(ElementKind::Face); }
 
 namespace {
 
+// "flip the edge between ...", "collapse the face left of ...": the verb is the name up
+// to its first '_'.
 std::string describe_call(const OperationSpec& op) {
   const std::string ends = format_point(op.from) + " and " + format_point(op.to);
-  switch (op.op) {
-    case OpKind::Flip: return "flip the edge between " + ends;
-    case OpKind::Split: return "split the edge between " + ends;
-    case OpKind::Collapse: return "collapse the edge between " + ends;
-    case OpKind::Dissolve: return "dissolve the edge between " + ends;
-    case OpKind::Triangulate:
-      return "triangulate the face left of " + ends + ", fanned from the first";
-    case OpKind::CollapseFace: return "collapse the face left of " + ends;
-    case OpKind::Extrude: return "extrude the face left of " + ends;
-  }
-  return "?";
+  const std::string_view name = op.op->name;
+  const std::string verb(name.substr(0, name.find('_')));
+  if (!takes_face(op.op)) return verb + " the edge between " + ends;
+  // Triangulate's fan corner is the halfedge's origin, which the runner makes the face's.
+  const bool fan = op.op == local_op("triangulate_face");
+  return verb + " the face left of " + ends + (fan ? ", fanned from the first" : "");
 }
 
 const char* handle_owner(ElementKind kind) {
@@ -134,7 +109,7 @@ std::string describe(const OperationSpec& op) {
 }
 
 json to_json(const OperationSpec& op) {
-  json j = {{"op", to_string(op.op)}, {"from", to_json(op.from)}, {"to", to_json(op.to)}};
+  json j = {{"op", short_name(*op.op)}, {"from", to_json(op.from)}, {"to", to_json(op.to)}};
   if (op.offset != glm::dvec3(0.0)) j["offset"] = to_json(op.offset);
   if (!op.handles.empty()) {
     json handles = json::array();
@@ -146,7 +121,7 @@ json to_json(const OperationSpec& op) {
 
 OperationSpec operation_from_json(const json& j) {
   OperationSpec op;
-  op.op = op_kind_named(member(j, "op").get<std::string>());
+  op.op = local_op(member(j, "op").get<std::string>());
   op.from = position_from_json(member(j, "from"), "from");
   op.to = position_from_json(member(j, "to"), "to");
   if (j.contains("offset")) op.offset = position_from_json(j["offset"], "offset");

@@ -32,8 +32,8 @@ LocalOpsResult run_local_ops(const Task& task, const LocalOpsTask& payload, cons
   options.checked = task.checked;
   Ops ops(mesh, options);
   for (std::size_t k = 0; k < payload.operations.size(); ++k) {
-    result.outcomes.push_back(run_operation(ops, local_ops, mesh, payload.operations[k],
-                                            payload.locate_tolerance, task.checked, k + 1));
+    result.outcomes.push_back(
+        run_operation(ops, mesh, payload.operations[k], payload.locate_tolerance, k + 1));
     const OutcomeStatus status = result.outcomes.back().status;
     if (status != OutcomeStatus::Returned && status != OutcomeStatus::Refused) break;
   }

@@ -10,33 +10,16 @@ namespace dgp::viewer {
 
 namespace {
 
-// Operation k as the runner runs it. Ops' own operations are called directly, so that in
-// checked mode a broken invariant ends the run as Ops reports it (its elements in red);
-// the extra-credit ones go through the runner's driver, which checks them the same way.
+// Operation k as the runner runs it, through Ops, so that in checked mode a broken
+// invariant ends the run as Ops reports it (its elements in red).
 void run_one(Ops& ops, const grader::LocalOpsTask& task, std::size_t k) {
   const grader::OperationSpec& op = task.operations[k];
-  const bool through_ops = op.op == grader::OpKind::Flip || op.op == grader::OpKind::Split ||
-                           op.op == grader::OpKind::Collapse || op.op == grader::OpKind::Triangulate;
-  if (!through_ops) {
-    const grader::Outcome outcome = grader::run_operation(ops, ops.track(), ops.mesh(), op,
-                                                          task.locate_tolerance, true, k + 1);
-    if (outcome.status != grader::OutcomeStatus::Returned &&
-        outcome.status != grader::OutcomeStatus::Refused)
-      throw std::runtime_error(outcome.message);
-    return;
-  }
   std::string why;
   const auto h = grader::address_operation(ops.mesh(), op, task.locate_tolerance, why);
   if (!h)
     throw std::runtime_error("op #" + std::to_string(k + 1) + ": cannot " + grader::describe(op) +
                              ": " + why);
-  const Halfedge x = ops.mesh().halfedge(*h);
-  switch (op.op) {
-    case grader::OpKind::Flip: ops.flip(x.edge()); break;
-    case grader::OpKind::Split: ops.split(x.edge()); break;
-    case grader::OpKind::Collapse: ops.collapse(x.edge()); break;
-    default: ops.triangulate(x.face()); break;
-  }
+  grader::apply_operation(ops, op, *h);
 }
 
 }  // namespace
