@@ -8,6 +8,7 @@
 
 #include "grader/catalog.h"
 #include "grader/expected.h"
+#include "grader/raw_dump.h"
 #include "grader/runner.h"
 
 namespace dgp::grader {
@@ -191,6 +192,26 @@ TEST_CASE("prerequisite independence: Ops on the reference's local operations",
   Task own_task = task;
   own_task.local_ops_track = "";
   CHECK(execute_local_ops(own_task, own).outcomes.at(0).status == OutcomeStatus::NotImplemented);
+}
+
+TEST_CASE("the runner stops before any call for a part or a payload it does not know",
+          "[grader][runner]") {
+  const TestCase test = find("A1.flip.interior");
+  const Mesh input = make_input(test);
+  Task task = make_task(test, input, compute_expected(test, input).operations, "reference");
+  Task unknown = task;
+  unknown.part = "a9_nothing";
+  Mesh mesh = input;
+  RunResult result = execute_task(unknown, mesh);
+  CHECK(contains(result.stopped, "unknown grader part 'a9_nothing' (known: a1_local_ops, "));
+  CHECK(same_raw_records(mesh, input));
+  // The judge reads a stopped result as one stopped outcome: "stopped", with the reason.
+  const LocalOpsResult read = local_ops_result(result, 1);
+  REQUIRE(read.outcomes.size() == 1);
+  CHECK(read.outcomes[0].status == OutcomeStatus::Stopped);
+  task.payload.erase("operations");
+  result = execute_task(task, mesh);
+  CHECK(contains(result.stopped, "cannot read the task's operations: missing field 'operations'"));
 }
 
 TEST_CASE("the runner stops, naming the position, when an addressed edge is missing",
