@@ -2,15 +2,17 @@
 // An assignment part of the grader (A1 local operations, A6 queries, ...): the unit a new
 // assignment adds. A part has two sides, on either side of the sandbox:
 //   PartRunner (runner, untrusted process): what its task's payload asks and how it is run;
-//   PartGrader (judge, trusted): its tests, the task it writes for one, and the verdict.
+//   PartGrader (judge, trusted): the task it writes for one of its tests, and the verdict.
 // A task and a result carry the part's own payload (Task::payload, RunResult::payload,
 // members of task.json / result.json beside the framework's); only the part reads it, and
 // it reads a result as hostile input.
 //
 // A new part P needs (nothing else in src/grader):
-//   src/grader/parts/P_run.cpp       the PartRunner `P_runner()` and its payload codecs
-//   src/grader/parts/P.cpp           the PartGrader `P_grader()`
-//   src/grader/parts/P_catalog.cpp   its visible tests
+//   src/grader/parts/P.h             its TestCase spec, task and result payloads
+//   src/grader/parts/P_run.cpp       the PartRunner `P_runner()` (runner side; with
+//                                    P_protocol.cpp, if any, for the payloads' JSON)
+//   src/grader/parts/P.cpp           the PartGrader `P_grader()` (judge side)
+//   src/grader/parts/P_catalog.cpp   `add_P_tests()`, its visible tests
 //   reference/grading/P_hidden.cpp   `add_P_hidden_tests()`, its hidden tests (a missing
 //                                    file stops configuration unless reference/ is absent)
 //   one entry X(P) in DGP_GRADER_PARTS (parts/parts.h).
