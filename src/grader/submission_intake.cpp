@@ -28,21 +28,28 @@ std::string mebibytes(std::uintmax_t bytes) {
   return text;
 }
 
-// Reads `path` without following a final symbolic link: "" and `content` set, or why not.
-std::string read_member(const fs::path& path, std::string& content) {
-  const int fd = open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
-  if (fd < 0) return "cannot be read";
-  struct stat info {};
+// Why a member was not read: "" when it was; `too_large` for one over the size limit.
+struct Unread {
   std::string why;
+  bool too_large = false;
+};
+
+// Reads `path` without following a final symbolic link: `content` set, or why not.
+Unread read_member(const fs::path& path, std::string& content) {
+  const int fd = open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) return {"cannot be read"};
+  struct stat info {};
+  Unread why;
   if (fstat(fd, &info) != 0 || !S_ISREG(info.st_mode)) {
-    why = "is not a regular file";
+    why.why = "is not a regular file";
   } else if (static_cast<std::size_t>(info.st_size) > kMaxSubmittedFile) {
-    why = "is " + mebibytes(static_cast<std::uintmax_t>(info.st_size)) +
-          "; a submitted file may be at most 1 MiB";
+    why = {"is " + mebibytes(static_cast<std::uintmax_t>(info.st_size)) +
+               "; a submitted file may be at most 1 MiB",
+           true};
   } else {
     content.resize(static_cast<std::size_t>(info.st_size));
     const ssize_t n = read(fd, content.data(), content.size());
-    if (n != info.st_size) why = "cannot be read";
+    if (n != info.st_size) why.why = "cannot be read";
   }
   close(fd);
   return why;
@@ -70,11 +77,11 @@ std::string take_one(const fs::path& root, const std::string& name, const fs::pa
     }
   }
   std::string content;
-  const auto why = read_member(path, content);
-  if (why.find("MiB") != std::string::npos) return name + " " + why;
-  if (!why.empty()) {
+  const Unread unread = read_member(path, content);
+  if (unread.too_large) return name + " " + unread.why;
+  if (!unread.why.empty()) {
     build.missing_files.push_back(name);
-    build.warnings.push_back(name + " " + why + ": not taken, the stub is used");
+    build.warnings.push_back(name + " " + unread.why + ": not taken, the stub is used");
     return "";
   }
   fs::create_directories((build_dir / name).parent_path());
