@@ -1,11 +1,13 @@
 #pragma once
-// Shorthands for defining catalog entries (catalog_a1.cpp, reference/grading/*.cpp).
+// Shorthands for defining catalog entries (parts/*_catalog.cpp, reference/grading/*.cpp).
 
 #include <string>
 #include <utility>
 
 #include "grader/catalog.h"
 #include "grader/generators.h"
+#include "grader/parts/a1_local_ops.h"
+#include "grader/parts/a6_queries.h"
 
 namespace dgp::grader::entries {
 
@@ -22,48 +24,50 @@ using OperationMaker =
 TestCase with_handle_rounds(TestCase test);
 
 // A test of one fixed operation, chosen on the input by `choose`, in handle-choice rounds.
-inline TestCase single(std::string id, std::string assignment, std::string title, OpKind op,
+inline TestCase single(std::string id, std::string assignment, std::string title, LocalOp op,
                        TestKind kind, double points, MeshMaker mesh,
                        std::function<OperationSpec(const Mesh&, std::uint64_t)> choose) {
-  TestCase test;
+  LocalOpsSpec spec;
+  spec.op = op;
+  spec.make_operations = [choose = std::move(choose)](const Mesh& input, std::uint64_t seed) {
+    return std::vector<OperationSpec>{choose(input, seed)};
+  };
+  TestCase test = local_ops_test(std::move(spec));
   test.id = std::move(id);
   test.assignment = std::move(assignment);
   test.title = std::move(title);
-  test.op = op;
   test.kind = kind;
   test.points = points;
   test.make_mesh = std::move(mesh);
-  test.make_operations = [choose = std::move(choose)](const Mesh& input, std::uint64_t seed) {
-    return std::vector<OperationSpec>{choose(input, seed)};
-  };
   return with_handle_rounds(std::move(test));
 }
 
 // A seeded random sequence of `count` operations drawn from `mix`.
-inline TestCase sequence(std::string id, std::string assignment, std::string title, OpKind op,
-                         double points, MeshMaker mesh, std::vector<std::pair<OpKind, double>> mix,
+inline TestCase sequence(std::string id, std::string assignment, std::string title, LocalOp op,
+                         double points, MeshMaker mesh, std::vector<std::pair<LocalOp, double>> mix,
                          std::size_t count) {
-  TestCase test;
+  LocalOpsSpec spec;
+  spec.op = op;
+  spec.random = {std::move(mix), count};
+  TestCase test = local_ops_test(std::move(spec));
   test.id = std::move(id);
   test.assignment = std::move(assignment);
   test.title = std::move(title);
-  test.op = op;
   test.kind = TestKind::Random;
   test.points = points;
   test.make_mesh = std::move(mesh);
-  test.random = {std::move(mix), count};
   return test;
 }
 
 // `op` on an edge accepted by `accept`, picked by the seed.
-inline auto on_edge(OpKind op, std::function<bool(Edge)> accept) {
+inline auto on_edge(LocalOp op, std::function<bool(Edge)> accept) {
   return [op, accept = std::move(accept)](const Mesh& mesh, std::uint64_t seed) {
     return edge_operation(op, mesh, seed, accept);
   };
 }
 
 // `op` on a face reached through a halfedge accepted by `accept`.
-inline auto on_face(OpKind op, std::function<bool(Halfedge)> accept) {
+inline auto on_face(LocalOp op, std::function<bool(Halfedge)> accept) {
   return [op, accept = std::move(accept)](const Mesh& mesh, std::uint64_t seed) {
     return face_operation(op, mesh, seed, accept);
   };
@@ -87,7 +91,7 @@ using QueryMaker = std::function<std::vector<QueryItem>(const Mesh& input, std::
 TestCase query_test(std::string id, std::string title, TestKind kind, double points, MeshMaker mesh,
                     QueryMaker queries);
 // `count` queries of `kind` (Mesh or Bvh) on `mesh`: a third random points in 1.5 times its
-// box, a third at vertices, a third on edges (catalog_a6.cpp).
+// box, a third at vertices, a third on edges (parts/a6_queries_catalog.cpp).
 std::vector<QueryItem> mesh_point_queries(QueryKind kind, const Mesh& mesh, std::uint64_t seed,
                                           std::size_t count);
 
