@@ -8,7 +8,8 @@ each, one process per measurement: the reference through Ops without a journal, 
 subdivider, and the reference with a journal attached. Each prints the scheme's own wall
 and CPU time and the process's peak resident memory; the table shows their medians and
 the medians of the run-by-run ratios to OpenMesh. Exit status 1 when a run failed, the
-face counts differ, or the Loop target (CPU time at most 0.5x OpenMesh's) was missed.
+face counts differ, or a target was missed: for each scheme, the reference without a
+journal at most 0.5x OpenMesh's CPU time and below its peak memory.
 """
 import json
 import os
@@ -16,7 +17,8 @@ import statistics
 import subprocess
 import sys
 
-LOOP_TIME_TARGET = 0.5
+TIME_TARGET = 0.5  # the reference's CPU time / OpenMesh's, without a journal
+MEMORY_TARGET = 1.0  # the same for peak memory (strictly below)
 
 
 def measure(command):
@@ -58,8 +60,11 @@ def main():
             if faces != {(rows[0][1]["faces_in"], rows[0][1]["faces_out"])}:
                 mark = " (face counts differ from OpenMesh's)"
                 status = 1
-            if scheme == "loop" and i == 0 and cpu_ratio > LOOP_TIME_TARGET:
-                mark += " (target 0.5x missed)"
+            if i == 0 and cpu_ratio > TIME_TARGET:
+                mark += f" (time target {TIME_TARGET}x missed)"
+                status = 1
+            if i == 0 and peak_ratio >= MEMORY_TARGET:
+                mark += " (memory not below OpenMesh's)"
                 status = 1
             f_in, f_out = sorted(faces)[0]
             print(f"| {title} | {side} | {f_in:,} -> {f_out:,} | "

@@ -5,7 +5,8 @@
 # scenes/fetch-large.sh, makes its 208,000-face Loop refinement with OpenMesh (binary PLY)
 # in a temporary directory, and prints the medians of 5 runs (time and peak memory) of
 # each side (subdivision_bench.py). DGP_BENCH_RUNS sets the runs; DGP_BENCH_MODEL another
-# archive model. Exit status 1 when a run failed or the Loop target was missed.
+# archive model. Exit status 1 when a run failed or a target was missed (0.5x OpenMesh's
+# CPU time and less memory, for both schemes).
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)

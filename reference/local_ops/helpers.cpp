@@ -22,7 +22,21 @@ Halfedge find_halfedge(Vertex a, Vertex b) {
   return {};
 }
 
-bool is_triangle_side(Halfedge h) { return !h.is_boundary() && h.next().next().next() == h; }
+bool are_neighbors(Vertex a, Vertex b) {
+  const Halfedge start_a = a.halfedge(), start_b = b.halfedge();
+  Halfedge ha = start_a, hb = start_b;
+  // A fan that does not close by then is broken: find_halfedge throws for it.
+  for (std::size_t steps = 0; steps < a.mesh()->halfedge_slots(); ++steps) {
+    if (ha.tip() == b || hb.tip() == a) return true;
+    ha = ha.twin().next();
+    hb = hb.twin().next();
+    if (ha == start_a || hb == start_b) return false;  // one whole fan without the other
+  }
+  return !find_halfedge(a, b).is_null();
+}
+
+// next(next(h)) == prev(h) reads one record fewer than next(next(next(h))) == h.
+bool is_triangle_side(Halfedge h) { return !h.is_boundary() && h.next().next() == h.prev(); }
 
 bool face_has_corner(Halfedge h, Vertex v) {
   for (Halfedge g : LoopRange(h))

@@ -23,6 +23,10 @@ void require_live(const Mesh& mesh, H x, const char* function) {
 // The halfedge from a to b, or a null halfedge when they are not neighbours [O(deg a)].
 Halfedge find_halfedge(Vertex a, Vertex b);
 
+// Whether a and b (neither isolated) share an edge [O(min(deg a, deg b))]: the two fans are
+// walked together, so the cost is the smaller one and their memory reads overlap.
+bool are_neighbors(Vertex a, Vertex b);
+
 // Whether the face of h (null: h is on the boundary) is a triangle [O(1)].
 bool is_triangle_side(Halfedge h);
 

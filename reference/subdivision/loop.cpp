@@ -3,6 +3,7 @@
 #include <numbers>
 
 #include "common.h"
+#include "mesh/big_array.h"
 
 namespace dgp::reference {
 namespace {
@@ -14,15 +15,24 @@ double neighbour_weight(int n, LoopWeights weights) {
   return (5.0 / 8.0 - c * c) / n;
 }
 
+// Written in full before they are read (erased slots never are), in 2 MB pages: filling
+// and faulting in fresh 4 KB pages was a tenth of a level's time on a large mesh.
+using Positions = dgp::detail::UnsetArray<glm::dvec3>;
+Positions unset_positions(std::size_t n) {
+  Positions positions;
+  dgp::detail::reserve_huge(positions, n);
+  positions.resize(n);
+  return positions;
+}
+
 struct Targets {
-  std::vector<glm::dvec3> vertex;  // by old vertex index
-  std::vector<glm::dvec3> edge;    // by old edge index
+  Positions vertex;  // by old vertex index
+  Positions edge;    // by old edge index
 };
 
 // Every new position, from the old mesh alone [O(V + E)].
 Targets loop_targets(Mesh& mesh, const LoopOptions& options) {
-  Targets targets{std::vector<glm::dvec3>(mesh.vertex_slots()),
-                  std::vector<glm::dvec3>(mesh.edge_slots())};
+  Targets targets{unset_positions(mesh.vertex_slots()), unset_positions(mesh.edge_slots())};
   for (Edge e : mesh.edges()) {
     const Halfedge h = e.halfedge(), t = h.twin();
     const glm::dvec3 ends = h.vertex().position() + t.vertex().position();

@@ -212,7 +212,10 @@ std::optional<Result> Ops::run(const char* name, Element element, std::string_vi
                                Function function) {
   // Strings are built only where they are used (a journal step, a message): an operation
   // itself costs a few hundred nanoseconds, and every allocation shows next to it.
-  const std::string target = name_of(mesh_, element);
+  // Unchecked with no journal, the name shows only in a cancellation or budget message.
+  const bool named = options_.checked || options_.journal || options_.cancel ||
+                     operations_ >= options_.budget;
+  const std::string target = named ? name_of(mesh_, element) : std::string();
   before_operation(name, target);
   auto label = [&] {
     const std::string_view verb(name, std::string_view(name).find('_'));  // "flip_edge" -> "flip"

@@ -5,6 +5,8 @@
 #include <string>
 #include <utility>
 
+#include "mesh/big_array.h"
+
 namespace dgp {
 
 // --- names ---
@@ -185,10 +187,12 @@ Face Mesh::new_face() {
 }
 
 void Mesh::reserve(std::size_t vertices, std::size_t edges, std::size_t faces) {
-  vertex_halfedge_.reserve(vertices);
-  positions_.reserve(vertices);
-  halfedges_.reserve(2 * edges);
-  face_halfedge_.reserve(faces);
+  // In 2 MB pages: a subdivision level fills tens of MB of fresh storage, and on 4 KB pages
+  // its page faults were a quarter of the time.
+  detail::reserve_huge(vertex_halfedge_, vertices);
+  detail::reserve_huge(positions_, vertices);
+  detail::reserve_huge(halfedges_, 2 * edges);
+  detail::reserve_huge(face_halfedge_, faces);
 }
 
 void Mesh::adopt_storage(std::vector<HalfedgeRecord> halfedges, std::vector<Index> vertex_halfedge,

@@ -127,7 +127,7 @@ dgp_variant(split_keeps_a_halfedge FILE local_ops/split.cpp ONLY "A1.split.*"
 # face across both other edges holds a and b: rule 7). collapse_face's refusal rules have
 # none yet: they overlap so much that no catalog case is refused by one rule alone.
 dgp_variant(flip_no_rule3 FILE local_ops/flip.cpp ONLY "A1.flip.*"
-  FIND [[if (!detail::find_halfedge(c, d).is_null()) return true;]] REPLACE [[if (false && !detail::find_halfedge(c, d).is_null()) return true;]]
+  FIND [[if (detail::are_neighbors(c, d)) return true;]] REPLACE [[if (false && detail::are_neighbors(c, d)) return true;]]
   WHAT "flip without rule 3 (c and d already joined)")
 dgp_variant(flip_no_rule4 FILE local_ops/flip.cpp ONLY "A1.flip.*"
   FIND [[return detail::face_has_corner(h, d) || detail::face_has_corner(t, c);]] REPLACE [[return false && (detail::face_has_corner(h, d) || detail::face_has_corner(t, c));]]
