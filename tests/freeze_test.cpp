@@ -10,7 +10,7 @@
 #include "mesh/primitives.h"
 #include "mesh/validate.h"
 #ifdef DGP_TEST_GRADER_RUNNER
-#include "grader/runner_ops.h"
+#include "grader/parts/a6_queries.h"
 #endif
 
 using namespace dgp;
@@ -132,10 +132,9 @@ TEST_CASE("the runner freezes the mesh around the student's queries", "[freeze][
   };
   Mesh mesh = icosphere(1);
   const Raw before = raw(mesh);
-  grader::Task task;
+  grader::QueriesTask task;
   task.queries.push_back({.kind = grader::QueryKind::Mesh, .p = {0, 0, 2}});
-  grader::RunResult result;
-  grader::run_queries(task, writing, mesh, result);
+  const grader::QueriesResult result = grader::run_queries(task, writing, mesh);
   REQUIRE(result.answers.size() == 1);
   CHECK(result.answers[0].status == grader::OutcomeStatus::Threw);
   CHECK_FALSE(result.answers[0].invalid_input);  // not mistaken for a refusal of bad input

@@ -101,3 +101,28 @@ TEST_CASE("apply on a stub passes its NotImplemented through", "[ops][functions]
     CHECK_THROWS_WITH(ops.apply(info.name, {kind, 0}), Catch::Contains(std::string(info.section)));
   }
 }
+
+// A track whose operation hands back a handle Ops cannot trust: the grader reports it as
+// "returned a null handle or a handle of another mesh", by the stop reason, not the text.
+TEST_CASE("a null or foreign handle returned by an operation stops Ops", "[ops][bad-result]") {
+  static Mesh other = icosphere(0);
+  Track track = reference_track();
+  track.name = "returns bad handles";
+  track.flip_edge = [](Mesh&, Edge) -> std::optional<Edge> { return Edge(); };
+  track.split_edge = [](Mesh&, Edge) -> std::optional<Vertex> { return other.vertex(0); };
+  for (const bool checked : {false, true}) {
+    INFO("checked " << checked);
+    Mesh mesh = icosphere(0);
+    Ops ops(mesh, {.track = &track, .checked = checked});
+    for (const char* name : {"flip_edge", "split_edge"}) {
+      INFO(name);
+      try {
+        ops.apply(name, {ElementKind::Edge, 0});
+        FAIL("no stop");
+      } catch (const OpsStopped& stopped) {
+        CHECK(stopped.reason() == OpsStopped::Reason::BadResult);
+        CHECK_THAT(stopped.what(), Catch::Contains("returned a null handle or a handle of another mesh"));
+      }
+    }
+  }
+}

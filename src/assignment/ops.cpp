@@ -283,6 +283,13 @@ std::optional<Result> Ops::run(const char* name, Element element, std::string_vi
     }
     return result;
   }
+  if (result->mesh() != &mesh_ || result->index() >= mesh_.slots(Result::kind)) {
+    const std::string message = "op #" + std::to_string(operations_) + " " + name + "(" +
+                                (named ? target : name_of(mesh_, element)) +
+                                ") returned a null handle or a handle of another mesh";
+    fail(label(), message);
+    throw OpsStopped(OpsStopped::Reason::BadResult, message);
+  }
   if (options_.checked) {
     after_operation(std::string(name) + "(" + target + ")", label(),
                     {{Element::kind, element.index()}, {Result::kind, result->index()}});

@@ -54,7 +54,8 @@ struct OpsOptions {
 // Why an algorithm was stopped by its Ops. Thrown out of the operation that stopped it.
 class OpsStopped : public Error {
  public:
-  enum class Reason { InvariantBroken, Cancelled, BudgetExhausted };
+  // BadResult: the operation returned a null handle, one out of range or of another mesh.
+  enum class Reason { InvariantBroken, Cancelled, BudgetExhausted, BadResult };
   OpsStopped(Reason reason, const std::string& message, std::vector<ElementRef> culprits = {})
       : Error(message), reason_(reason), culprits_(std::move(culprits)) {}
   Reason reason() const { return reason_; }

@@ -14,8 +14,8 @@ namespace {
 
 using nlohmann::json;
 
-constexpr std::array<const char*, 3> kStopReasons = {"invariant_broken", "cancelled",
-                                                     "budget_exhausted"};
+constexpr std::array<const char*, 4> kStopReasons = {"invariant_broken", "cancelled",
+                                                     "budget_exhausted", "bad_result"};
 
 std::string format_point(const glm::dvec3& p) {
   std::ostringstream out;

@@ -38,10 +38,12 @@ void Run::work(const std::shared_ptr<State>& state, const RunRequest& request) {
     request.algorithm->run(*request.track, ops, settings_of(request.parameters));
     outcome.status = RunStatus::Finished;
   } catch (const OpsStopped& stopped) {
-    outcome.status = stopped.reason() == OpsStopped::Reason::Cancelled ? RunStatus::Cancelled
-                     : stopped.reason() == OpsStopped::Reason::InvariantBroken
-                         ? RunStatus::InvariantBroken
-                         : RunStatus::BudgetExhausted;
+    switch (stopped.reason()) {
+      case OpsStopped::Reason::Cancelled: outcome.status = RunStatus::Cancelled; break;
+      case OpsStopped::Reason::InvariantBroken: outcome.status = RunStatus::InvariantBroken; break;
+      case OpsStopped::Reason::BudgetExhausted: outcome.status = RunStatus::BudgetExhausted; break;
+      case OpsStopped::Reason::BadResult: outcome.status = RunStatus::Threw; break;
+    }
     outcome.message = stopped.what();
     outcome.culprits = stopped.culprits();
   } catch (const std::exception& error) {
