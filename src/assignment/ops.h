@@ -10,6 +10,18 @@
 // student's local operations), (2) closes a journal step when a journal is attached,
 // (3) in checked mode validates the touched neighbourhood and stops at the first operation
 // that broke an invariant, (4) honours a cancellation flag and (5) an operation budget.
+//
+// Direct writes (move(), or setters an algorithm calls itself) are closed as a step of
+// their own by step(label), or, when none was asked for, before the next operation, phase
+// or iteration: "moved 12 vertices" (distinct vertices moved), "direct writes: 2 vertices,
+// 6 halfedges" otherwise. Checked mode validates what such a step closes (the region the
+// writes touched) like an operation's. Every call (operations, move, step, phase,
+// iteration) checks the cancellation flag, so a loop that only moves vertices can be
+// stopped from the viewer.
+//
+// Two tracks: the caller takes the algorithm from one Track (e.g. the student's
+// loop_subdivide) and gives Ops the track of the local operations (e.g. the reference's
+// split and flip), so an algorithm is graded independently of the student's A1.
 
 #include <atomic>
 #include <cstddef>
@@ -26,17 +38,24 @@
 namespace dgp {
 
 struct OpsOptions {
-  const Track* track = nullptr;  // nullptr: default_track()
-  Journal* journal = nullptr;    // records one step per operation, phase and iteration
-  bool checked = false;          // validate_local after every operation
+  // The local operations' track (flip, split, ...), nullptr: default_track(). Not the
+  // algorithm's: whoever runs an algorithm picks its function from its own Track.
+  const Track* track = nullptr;
+  Journal* journal = nullptr;  // records one step per operation, phase and iteration
+  bool checked = false;        // validate_local after every operation and every step
   const std::atomic<bool>* cancel = nullptr;  // set from another thread to stop
-  std::size_t budget = std::numeric_limits<std::size_t>::max();  // operations allowed
+  // Units of work allowed: each local operation (refusals included) and each move() counts
+  // one, so a smoothing loop is bounded like a remeshing loop. step(), phase() and
+  // iteration() consume none, so they never exhaust it; the call that would exceed it
+  // throws OpsStopped(BudgetExhausted) before changing the mesh.
+  std::size_t budget = std::numeric_limits<std::size_t>::max();
 };
 
 // Why an algorithm was stopped by its Ops. Thrown out of the operation that stopped it.
 class OpsStopped : public Error {
  public:
-  enum class Reason { InvariantBroken, Cancelled, BudgetExhausted };
+  // BadResult: the operation returned a null handle, one out of range or of another mesh.
+  enum class Reason { InvariantBroken, Cancelled, BudgetExhausted, BadResult };
   OpsStopped(Reason reason, const std::string& message, std::vector<ElementRef> culprits = {})
       : Error(message), reason_(reason), culprits_(std::move(culprits)) {}
   Reason reason() const { return reason_; }
@@ -62,10 +81,52 @@ class Ops {
   std::optional<Vertex> split(Edge e, std::string_view why = {});
   std::optional<Vertex> collapse(Edge e, std::string_view why = {});
   std::optional<Face> triangulate(Face f, std::string_view why = {});
+  std::optional<Vertex> collapse_face(Face f, std::string_view why = {});
+  std::optional<Face> dissolve(Edge e, std::string_view why = {});
+  std::optional<Face> extrude(Face f, std::string_view why = {});
+  // Any local operation of the list by its name ("split_edge"; functions.h) on the element
+  // `target`; returns the element it returned, nullopt for a refusal. \throw InvalidInput
+  // for a name that is not a local operation or a target of the wrong kind, else as above.
+  std::optional<ElementRef> apply(std::string_view function, ElementRef target,
+                                  std::string_view why = {});
 
-  // Closes the changes an algorithm made directly (e.g. moving vertices) as one step.
+  // Subdivision's framework operations (handout A2 §5; src/assignment/ops_subdivision.cpp).
+  // Part of the framework, not of a track: a student's Catmull-Clark calls these too. Each
+  // is one journal step, validated in checked mode like the operations above, and never
+  // refuses. \throw InvalidHandle for a dead handle, InvalidInput for a face quadrangulate
+  // does not take (both before the mesh changes), OpsStopped as above.
+  //
+  // insert_vertex: a new vertex m at the midpoint of e, returned; both faces of e simply
+  // gain the corner m (no face is cut, even a triangle): V+1, E+1, F+0. h = e.halfedge()
+  // keeps its origin and now ends at m, and every face's halfedge keeps its origin, so
+  // f.halfedge() still starts at a corner f had before any insert_vertex.
+  Vertex insert_vertex(Edge e, std::string_view why = {});
+  // quadrangulate: f of degree 2n (n >= 3) whose corners alternate old and inserted,
+  // starting with an old corner at f.halfedge().vertex() (what insert_vertex on each of its
+  // edges leaves), becomes n quads (old corner, inserted, centre, inserted) around a new
+  // centre vertex at the centroid of the n old corners, returned: V+1, E+n, F+(n-1).
+  // Odd degree or degree < 6 (an edge not split) is bad input (InvalidInput).
+  Vertex quadrangulate(Face f, std::string_view why = {});
+
+  // --- for algorithms (direct writes, placement) ---
+
+  // collapse(e, why), then the surviving vertex moved to `position` within the same step
+  // (QEM's placement); a refusal leaves the mesh, position included, unchanged.
+  // \throw as collapse(e, why).
+  std::optional<Vertex> collapse(Edge e, const glm::dvec3& position, std::string_view why = {});
+
+  // Moves v to p, a direct write that counts one toward the budget. The moves since the
+  // last step are closed as one step by step(label), or by the next operation, phase() or
+  // iteration() as "moved N vertices". \throw OpsStopped (cancel, budget) before writing;
+  // InvalidHandle in checked mode for a vertex that is not a live one of this mesh.
+  void move(Vertex v, const glm::dvec3& p);
+
+  // Closes the changes an algorithm made directly (e.g. moving vertices) as one step; in
+  // checked mode validates the region they touched first. \throw OpsStopped: checked mode
+  // (InvariantBroken, the step is journaled as Invalid), then cancel (the step is kept).
   void step(std::string label, std::vector<ElementRef> focus = {});
-  // Markers the timeline can jump between. They commit pending changes first.
+  // Markers the timeline can jump between. They close pending direct writes first (as
+  // step() does, with the label above). \throw OpsStopped as step().
   void phase(std::string label);
   void iteration(int i);
 
@@ -73,16 +134,30 @@ class Ops {
   const Track& track() const { return *track_; }
   std::size_t operations() const { return operations_; }  // attempted, refusals included
   std::size_t refusals() const { return refusals_; }
+  std::size_t moves() const { return moves_; }  // move() calls; with operations(), the budget used
 
  private:
   class Recorder;  // observer that collects touched records and forwards to the journal
   template <class Result, class Element, class Function>
   std::optional<Result> run(const char* name, Element element, std::string_view why,
                             Function function);
+  template <auto member, class Element>
+  auto call(Element element, std::string_view why);  // run() on the track's `member`
+  template <auto member>
+  void apply_if_named(std::string_view function, ElementRef target, std::string_view why,
+                      std::optional<ElementRef>& result);
   void before_operation(const char* name, const std::string& target);
   void after_operation(const std::string& call, const std::string& label,
                        std::vector<ElementRef> focus);
   void fail(const std::string& label, const std::string& message);
+
+  // Direct writes (see the top of this file).
+  bool cancelled() const;
+  bool has_direct_writes() const;
+  std::string direct_writes_label() const;
+  void close_direct_writes();  // as their own step, if there are any
+  void close_step(std::string label, std::vector<ElementRef> focus);
+  void note_move(Index v);
 
   Mesh& mesh_;
   OpsOptions options_;
@@ -90,6 +165,9 @@ class Ops {
   std::unique_ptr<Recorder> recorder_;
   std::size_t operations_ = 0;
   std::size_t refusals_ = 0;
+  std::size_t moves_ = 0;
+  detail::EpochSet moved_;       // vertices moved since the last step (journal or checked)
+  std::size_t moved_count_ = 0;  // distinct ones
 };
 
 }  // namespace dgp

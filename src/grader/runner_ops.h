@@ -1,11 +1,11 @@
 #pragma once
 // The runner's single operation: finding the addressed edge or face by position, calling
-// the track's function, and turning whatever happens into an Outcome.
+// the local operation through Ops, and turning whatever happens into an Outcome.
 
 #include <optional>
 
 #include "assignment/ops.h"
-#include "grader/protocol.h"
+#include "grader/parts/a1_local_ops.h"
 
 namespace dgp::grader {
 
@@ -27,13 +27,14 @@ std::optional<Index> address_operation(Mesh& mesh, const OperationSpec& op, doub
 // corners (at most 1000); empty when the index is out of range or erased.
 std::vector<glm::dvec3> element_positions(const Mesh& mesh, ElementKind kind, Index index);
 
-// Runs one operation; `number` (from 1) names it in messages. Never throws.
-Outcome run_operation(Ops& ops, const Track& track, Mesh& mesh, const OperationSpec& op,
-                      const Task& task, std::size_t number);
+// The operation on the element halfedge h addresses (address_operation), by its name
+// through ops.apply(); an extrude's new ring then moves by op.offset (ops.move). \throw
+// what Ops throws (OpsStopped, the track's exceptions).
+std::optional<ElementRef> apply_operation(Ops& ops, const OperationSpec& op, Index h);
 
-// A6: answers task.queries with `track`'s query functions on `mesh`, one answer per item,
-// stopping after an answer that is not implemented or threw unexpectedly; a BuildBvh or
-// Bvh item reports the BVH built. Never throws [O(items * F)].
-void run_queries(const Task& task, const Track& track, const Mesh& mesh, RunResult& result);
+// Runs one operation, addressed within `locate_tolerance`, through ops.apply() (checked
+// when `ops` is); `number` (from 1) names it in messages. Never throws.
+Outcome run_operation(Ops& ops, Mesh& mesh, const OperationSpec& op, double locate_tolerance,
+                      std::size_t number);
 
 }  // namespace dgp::grader

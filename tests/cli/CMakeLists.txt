@@ -48,6 +48,29 @@ dgp_cli_script("convert round trip polygons" convert_roundtrip.cmake
 dgp_cli_script("convert keeps OUT on failure" convert_keeps_out.cmake
                -DBAD=${PROJECT_SOURCE_DIR}/${bad} -DWORK=${work}/keep)
 
+# --- dgp crosscheck subdivision: the reference's Loop and Catmull-Clark against OpenMesh --
+if(TARGET dgp_crosscheck)
+  set(open_mesh scenes/nefertiti.off)
+  set(polygons scenes/double-torus-example.off)
+  dgp_cli_test("crosscheck subdivision agrees" CODE 0
+               ARGS crosscheck subdivision ${open_mesh} --levels 2
+               STDOUT "^${open_mesh}: Loop \\(weights=loop\\) vs LoopT, 2 levels: agree [^\n]*\n${open_mesh}: Catmull-Clark vs CatmullClarkT, 2 levels: agree [^\n]*excluded by the Catmull-Clark boundary vertex")
+  dgp_cli_test("crosscheck subdivision skips Loop on polygons" CODE 0
+               ARGS crosscheck subdivision ${polygons}
+               STDOUT "Loop not checked\n[^\n]*Catmull-Clark vs CatmullClarkT, 1 level: agree")
+  dgp_cli_test("crosscheck subdivision Warren's weights disagree" CODE 1
+               ARGS crosscheck subdivision scenes/blobby.off --scheme loop --weights warren
+               STDOUT "DISAGREE.*first disagreement: level 1: v[0-9]+ \\(old interior vertex\\)"
+               STDERR_LINES 0)
+  dgp_cli_test("crosscheck subdivision Loop on polygons is bad input" CODE 2
+               ARGS crosscheck subdivision ${polygons} --scheme loop STDERR_LINES 1
+               STDERR "loop_subdivide takes triangle meshes only")
+  dgp_cli_test("crosscheck subdivision missing file" CODE 2
+               ARGS crosscheck subdivision no-such-file.off STDERR_LINES 1)
+  dgp_cli_test("crosscheck subdivision bad level" CODE 2
+               ARGS crosscheck subdivision ${open_mesh} --levels 0 STDERR_LINES 1)
+endif()
+
 # --- exit 1: invalid meshes, one line per problem --------------------------------------
 dgp_cli_test("validate non-manifold" CODE 1 ARGS validate ${bad}/nonmanifold.obj LISTING
              STDOUT "non-manifold edge" STDERR_LINES 0)
@@ -117,7 +140,7 @@ dgp_cli_test("usage: convert without OUT" CODE 2 ARGS convert scenes/cow.off STD
 dgp_cli_test("usage: convert to unknown extension" CODE 2
              ARGS convert scenes/nefertiti.off ${work}/out.stl STDERR_LINES 1 STDERR "out[.]stl")
 dgp_cli_test("help" CODE 0 ARGS --help STDOUT "Usage: .*dgp.*Exit status")
-foreach(command info validate convert primitive)
+foreach(command info validate convert primitive run subdivide)
   dgp_cli_test("help ${command}" CODE 0 ARGS ${command} --help STDOUT "Usage: .*dgp ${command}")
 endforeach()
 
@@ -181,4 +204,76 @@ if(TARGET dgp_reference)
                ARGS apply flip ${nef} --edge 5 --track student -o ${work}/stub.off STDERR_LINES 1
                STDERR "^dgp: error: flip_edge is not implemented yet \\(handout A1 §2\\)\n$")
   dgp_cli_test("help apply" CODE 0 ARGS apply --help STDOUT "Usage: .*dgp apply")
+  dgp_cli_test("apply by the full name" CODE 0 ARGS apply split_edge ${nef} --edge 5
+               --track reference -o ${work}/split_full.off STDOUT "^split e5: returned v299")
+  dgp_cli_test("apply collapse_face refuses a boundary corner" CODE 1
+               ARGS apply collapse_face ${nef} --face 5 --track reference -o ${work}/cf.off
+               STDOUT "^collapse_face f5: refused .*: corner v[0-9]+ is on the boundary")
+  dgp_cli_test("help apply lists the operations" CODE 0 ARGS apply --help
+               STDOUT "flip \\(edge\\),.*triangulate \\(face\\),.*extrude \\(face\\)")
 endif()
+
+# --- run / subdivide: an algorithm of the table, its options from the schema -------------
+set(nef scenes/nefertiti.off)
+dgp_cli_test("help run lists every algorithm's options" CODE 0 ARGS run --help
+             STDOUT "Usage: .*dgp run.*linear_subdivide \\(handout A2 §2\\).*loop_subdivide.*
+ +weights=warren[|]loop +vertex weights[^
+]*\\(default warren\\)")
+dgp_cli_test("help run NAME lists its options" CODE 0 ARGS run loop_subdivide --help
+             STDOUT "Options of loop_subdivide.*levels=1[.][.]6 +how many times to subdivide \\(default 1\\).*fixed_boundary=true[|]false"
+             NOT_STDOUT "catmull_clark_subdivide \\(handout")
+dgp_cli_test("help run unknown NAME" CODE 0 ARGS run loopy --help
+             STDOUT "unknown algorithm 'loopy'.*Algorithms and their options")
+dgp_cli_test("help subdivide lists the schemes" CODE 0 ARGS subdivide --help
+             STDOUT "catmull-clark = catmull_clark_subdivide \\(handout A2 §3\\)")
+dgp_cli_test("run unknown algorithm" CODE 2 ARGS run loopy ${nef} -o ${work}/x.off
+             STDERR_LINES 1 STDERR "^dgp: error: unknown algorithm 'loopy'; algorithms: linear_subdivide, catmull_clark_subdivide, loop_subdivide
+$")
+dgp_cli_test("run a local operation" CODE 2 ARGS run split_edge ${nef} -o ${work}/x.off
+             STDERR_LINES 1 STDERR "split_edge is a local operation; use dgp apply")
+dgp_cli_test("run bad --set value" CODE 2
+             ARGS run loop_subdivide ${nef} -o ${work}/x.off --set weights=catmull STDERR_LINES 1
+             STDERR "^dgp: error: loop_subdivide: option weights=catmull: expected one of warren, loop
+$")
+dgp_cli_test("run unknown --set key" CODE 2
+             ARGS run linear_subdivide ${nef} -o ${work}/x.off --set weights=loop STDERR_LINES 1
+             STDERR "unknown option 'weights' \\(options: levels\\)")
+dgp_cli_test("run --set without =" CODE 2
+             ARGS run loop_subdivide ${nef} -o ${work}/x.off --set levels STDERR_LINES 1
+             STDERR "expected key=value")
+dgp_cli_test("subdivide --levels 0" CODE 2 ARGS subdivide loop ${nef} -o ${work}/x.off --levels 0
+             STDERR_LINES 1 STDERR "option levels=0: expected a whole number between 1 and 6")
+dgp_cli_test("subdivide unknown scheme" CODE 2 ARGS subdivide butterfly ${nef} -o ${work}/x.off
+             STDERR_LINES 1)
+dgp_cli_test("run on the student stubs" CODE 1
+             ARGS run catmull_clark_subdivide ${nef} --track student -o ${work}/stub.off
+             STDERR_LINES 1 STDERR "^dgp: error: catmull_clark_subdivide is not implemented yet \\(handout A2 §3\\)
+$")
+if(TARGET dgp_reference)  # the reference schemes: results, and the meshes they refuse
+  dgp_cli_test("run loop_subdivide" CODE 0
+               ARGS run loop_subdivide ${nef} --track reference --set levels=2 --set weights=loop
+               -o ${work}/loop2.off
+               STDOUT "^loop_subdivide levels=2 weights=loop fixed_boundary=false: 299 vertices, 860 edges, 562 faces -> 4565 vertices, 13556 edges, 8992 faces -> ")
+  dgp_cli_test("subdivide catmull-clark --levels" CODE 0
+               ARGS subdivide catmull-clark scenes/double-torus-example.off --track reference
+               --levels 1 --checked -o ${work}/cc.obj
+               STDOUT "^catmull_clark_subdivide levels=1: ")
+  dgp_cli_test("subdivide linear, a canonical setting" CODE 0
+               ARGS subdivide linear ${nef} --track reference --set levels=01 -o ${work}/linear.ply
+               STDOUT "^linear_subdivide levels=1: 299 vertices, 860 edges, 562 faces -> 1721 vertices, ")
+  dgp_cli_test("run loop on the reference's split and flip" CODE 1
+               ARGS run loop_subdivide ${nef} --track student --ops-track reference -o ${work}/x.off
+               STDERR_LINES 1 STDERR "loop_subdivide is not implemented yet")
+  dgp_cli_test("run the reference's loop on the student's split" CODE 1
+               ARGS run loop_subdivide ${nef} --track reference --ops-track student -o ${work}/x.off
+               STDERR_LINES 1 STDERR "split_edge is not implemented yet \\(handout A1 §3\\)")
+  dgp_cli_test("run loop refuses a quad mesh" CODE 2
+               ARGS run loop_subdivide scenes/double-torus-example.off --track reference -o ${work}/x.off
+               STDERR_LINES 1 STDERR "loop_subdivide: f[0-9]+ has [0-9]+ corners; Loop subdivision takes triangle meshes only")
+  dgp_cli_test("run loop refuses an isolated vertex" CODE 2
+               ARGS run loop_subdivide ${bad}/isolated.obj --track reference -o ${work}/x.off
+               STDERR_LINES 1 STDERR "isolated")
+  set(reference_cases "^2|subdivide|loop|@WORK@/cube.off|-o|@OUT@|--track|reference^2|run|loop_subdivide|tests/data/bad/isolated.obj|-o|@OUT@|--track|reference^2|run|catmull_clark_subdivide|tests/data/bad/empty.off|-o|@OUT@|--track|reference^1|subdivide|loop|@WORK@/ico.off|-o|@OUT@|--track|reference|--ops-track|student")
+endif()
+dgp_cli_script("run writes no OUT on failure" run_no_output.cmake -DWORK=${work}/run
+               "-DCASES=2|run|loop_subdivide|@WORK@/ico.off|-o|@OUT@|--set|levels=7^2|subdivide|loop|@WORK@/ico.off|-o|@OUT@|--levels|-1^2|run|nope|@WORK@/ico.off|-o|@OUT@^2|run|loop_subdivide|@WORK@/missing.off|-o|@OUT@^1|run|loop_subdivide|@WORK@/ico.off|-o|@OUT@|--track|student^1|subdivide|linear|@WORK@/cube.off|-o|@OUT@|--track|student^1|run|loop_subdivide|tests/data/bad/nonmanifold.obj|-o|@OUT@${reference_cases}")

@@ -243,6 +243,35 @@ TEST_CASE("pixels: side by side, student and reference, divergence marked", "[vi
   CHECK(right > 5000);
 }
 
+TEST_CASE("pixels: side by side runs an A2 scheme on both tracks", "[viewer]") {
+  const ScratchDir dir;
+  // The student's stub on the reference's local operations ends at once; the reference's
+  // Loop runs its phases, so the two diverge at the first step.
+  REQUIRE(run_view(dir, kGrid + "compare loop_subdivide levels=1 weights=loop ops_track=reference\n"
+                                "wait\nexpect_divergence 1\nexpect_status threw\n"
+                                "expect_message handout A2 §4\nscreenshot both.png\n") == 0);
+  const Image image = load(dir / "both.png");
+  std::size_t left = 0, right = 0;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x)
+      (x < image.width / 2 ? left : right) += !image.is(x, y, 255, 255, 255);
+  }
+  CHECK(left > 5000);
+  CHECK(right > 5000);
+}
+
+TEST_CASE("pixels: the run panel draws an algorithm's schema", "[viewer]") {
+  const ScratchDir dir;
+  // Loop's options are a whole number, a choice and a yes/no: each its own widget.
+  std::ofstream(dir / "loop.json")
+      << R"({"primitive": "icosphere 1", "algorithm": {"name": "loop_subdivide",
+            "parameters": {"levels": 2, "weights": "loop", "fixed_boundary": true},
+            "track": "reference", "ops_track": "reference"}})";
+  REQUIRE(run_view(dir, "size 640 480\nscene " + (dir / "loop.json").string() +
+                            "\nscreenshot view.png\nscreenshot_ui panels.png\n") == 0);
+  CHECK(load(dir / "view.png").rgba != load(dir / "panels.png").rgba);
+}
+
 #ifdef DGP
 // What the feedback of a failed graded test tells a student to do: `dgp replay ID --view`
 // opens the scene it writes, which replays the test's operations and stops before the

@@ -23,7 +23,7 @@ TEST_CASE("session edits: applied, undone, redone", "[viewer]") {
   const Mesh initial = icosphere(1);
   Session s{Mesh(initial)};
   s.select(ElementRef{ElementKind::Edge, 7});
-  REQUIRE(s.apply(LocalOp::Flip, reference_track()));
+  REQUIRE(s.apply(local_operation("flip"), reference_track()));
   CHECK(s.steps() == 1);
   CHECK(validate(s.mesh()).ok());
   CHECK_FALSE(same_records(s.mesh(), initial));
@@ -37,12 +37,12 @@ TEST_CASE("session edits: applied, undone, redone", "[viewer]") {
   }
   SECTION("a face operation takes the face of a selected halfedge") {
     s.select(ElementRef{ElementKind::Halfedge, 0});
-    CHECK(s.apply(LocalOp::Extrude, reference_track()));
+    CHECK(s.apply(local_operation("extrude"), reference_track()));
     CHECK(s.mesh().n_faces() == initial.n_faces() + 3);
   }
   SECTION("an edge operation on a vertex says what it needs") {
     s.select(ElementRef{ElementKind::Vertex, 0});
-    CHECK_FALSE(s.apply(LocalOp::Split, reference_track()));
+    CHECK_FALSE(s.apply(local_operation("split"), reference_track()));
     CHECK_THAT(s.message().text, Catch::Contains("needs an edge"));
   }
 }
@@ -52,13 +52,13 @@ TEST_CASE("session edits: a stub or a broken operation leaves the mesh as it was
   Session s{Mesh(initial)};
   s.select(ElementRef{ElementKind::Edge, 3});
   SECTION("the student's stub throws NotImplemented") {
-    CHECK_FALSE(s.apply(LocalOp::Flip, student_track()));
+    CHECK_FALSE(s.apply(local_operation("flip"), student_track()));
     CHECK_THAT(s.message().text, Catch::Contains("not implemented"));
     CHECK(s.message().level == MessageLevel::Error);
     CHECK(same_records(s.mesh(), initial));
   }
   SECTION("a flip that breaks the next-cycle is undone and its culprits shown") {
-    CHECK_FALSE(s.apply(LocalOp::Flip, test::broken_track()));
+    CHECK_FALSE(s.apply(local_operation("flip"), test::broken_track()));
     CHECK_THAT(s.message().text, Catch::Contains("broke") && Catch::Contains("undone"));
     CHECK(same_records(s.mesh(), initial));
     CHECK_FALSE(s.culprits().empty());
@@ -109,7 +109,7 @@ TEST_CASE("session runs: stepped while and after the worker runs", "[viewer]") {
     s.seek(2);
     const Mesh shown = s.mesh();
     s.select(ElementRef{ElementKind::Edge, 0});
-    s.apply(LocalOp::Split, reference_track());
+    s.apply(local_operation("split"), reference_track());
     CHECK(s.run() == nullptr);
     REQUIRE(s.undo());
     CHECK(same_records(s.mesh(), shown));
@@ -179,4 +179,57 @@ TEST_CASE("side by side: the first step where two runs differ", "[viewer]") {
   const auto at = first_divergence(a, c, checked);
   REQUIRE(at);
   CHECK(*at >= 1);
+}
+
+TEST_CASE("A2 in the viewer: Up/Down jump between a level's phases", "[viewer][A2]") {
+  Session s{icosphere(0)};
+  RunRequest r = request("loop_subdivide", reference_track());
+  set_parameter(r.parameters, "levels", "1");
+  s.start_run(r);
+  REQUIRE(s.run()->wait(30));
+  s.poll_run();
+  REQUIRE(s.run()->outcome().status == RunStatus::Finished);
+  s.seek(s.steps());
+  CHECK(s.mesh().n_vertices() == 42);
+  s.seek(0);
+  const auto phase_label = [&] { return s.current() ? s.current()->label : std::string(); };
+  REQUIRE(s.next(StepKind::Phase));
+  CHECK(phase_label() == "split edges");
+  const std::size_t splits = s.cursor();
+  REQUIRE(s.next(StepKind::Phase));
+  CHECK(phase_label() == "flip new edges");
+  CHECK(s.cursor() == splits + 30 + 1);  // one step per split edge, then the marker
+  REQUIRE(s.next(StepKind::Phase));
+  CHECK(phase_label() == "new positions");
+  s.step(1);
+  CHECK_THAT(s.step_label(), Catch::Contains("new positions"));
+  REQUIRE(s.previous(StepKind::Phase));
+  CHECK(phase_label() == "new positions");  // the marker itself
+  REQUIRE(s.previous(StepKind::Phase));
+  CHECK(phase_label() == "flip new edges");
+}
+
+TEST_CASE("A2 side by side: the same scheme matches, another track diverges", "[viewer][A2]") {
+  RunRequest r = request("catmull_clark_subdivide", reference_track());
+  Session a{cube()}, b{cube()};
+  a.start_run(r);
+  b.start_run(r);
+  REQUIRE(a.run()->wait(30));
+  REQUIRE(b.run()->wait(30));
+  a.seek(a.steps()), b.seek(b.steps());
+  std::size_t checked = 0;
+  CHECK_FALSE(first_divergence(a, b, checked));
+  CHECK(checked == a.steps());
+  CHECK(a.mesh().n_vertices() == 26);
+  // The student's stub on the reference's local operations: ends at once, so diverges at 1.
+  Session c{cube()};
+  RunRequest stub = r;
+  stub.track = &student_track();
+  stub.ops_track = &reference_track();
+  c.start_run(stub);
+  REQUIRE(c.run()->wait(30));
+  c.poll_run();
+  CHECK_THAT(c.message().text, Catch::Contains("handout A2 §3"));
+  checked = 0;
+  CHECK(first_divergence(a, c, checked) == std::optional<std::size_t>(1));
 }
