@@ -136,7 +136,9 @@ Verdict run_and_judge_speedup(const TestCase& test, const fs::path& runner,
 }
 
 Verdict judge_cost([[maybe_unused]] const TestCase& test, [[maybe_unused]] const Task& task,
-                   [[maybe_unused]] const fs::path& folder, [[maybe_unused]] double your_cpu) {
+                   [[maybe_unused]] const fs::path& folder, [[maybe_unused]] double your_cpu,
+                   [[maybe_unused]] const fs::path& your_runner,
+                   [[maybe_unused]] std::size_t your_result_bytes) {
 #ifndef DGP_REFERENCE_RUNNER_PATH
   return {false, "no reference runner", "the cost test needs the reference's runner"};
 #else
@@ -153,8 +155,14 @@ Verdict judge_cost([[maybe_unused]] const TestCase& test, [[maybe_unused]] const
       : 0;
   if (!failure.empty()) return {false, "baseline failed", failure};
   const double reference_cost = std::max(reference_cpu - base_cpu, kResolutionSeconds);
-  const double your_cost = your_cpu - base_cpu;
+  double your_cost = your_cpu - base_cpu;
   const double cost_factor = local_ops_spec(test).cost_factor;
+  if (your_cost > cost_factor * reference_cost) {  // CPU time is noisy on a loaded machine
+    std::string again;
+    const double best = best_cpu(your_runner, folder, "yours", task, test.timeout_seconds,
+                                 your_result_bytes, again);
+    if (again.empty()) your_cost = std::min(your_cpu, best) - base_cpu;
+  }
   if (your_cost <= cost_factor * reference_cost) return {true, "passed", ""};
   return {false, "too slow",
           "your " + std::to_string(local_ops_task(task).operations.size()) + " operations took " +

@@ -23,8 +23,10 @@ Verdict run_and_judge_speedup(const TestCase& test, const std::filesystem::path&
 
 // A1 cost: `task` (already run and judged correct in `folder`, in `your_cpu` CPU seconds)
 // run again by the reference's runner; yours must cost at most the test's cost_factor times the
-// reference's operations, beyond the framework's own work.
+// reference's operations, beyond the framework's own work. The reference's time is the best
+// of two runs; so over budget, yours is run twice more by `your_runner` and its best counts.
 Verdict judge_cost(const TestCase& test, const Task& task, const std::filesystem::path& folder,
-                   double your_cpu);
+                   double your_cpu, const std::filesystem::path& your_runner,
+                   std::size_t your_result_bytes);
 
 }  // namespace dgp::grader

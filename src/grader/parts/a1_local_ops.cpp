@@ -46,7 +46,8 @@ class LocalOpsGrader final : public PartGrader {
     }
     const Verdict verdict = judge_local_ops(test, input, expected, yours, your_mesh);
     if (!verdict.passed || spec.cost_factor <= 0) return verdict;
-    return judge_cost(test, task, context.folder, cpu_seconds);
+    return judge_cost(test, task, context.folder, cpu_seconds, context.runner,
+                      result_bundle_limit(input, expected.operations.size()));
   }
 };
 
