@@ -7,6 +7,7 @@
 #include "grader/catalog.h"
 #include "grader/generators.h"
 #include "grader/parts/a1_local_ops.h"
+#include "grader/parts/a2_subdivision.h"
 #include "grader/parts/a6_queries.h"
 
 namespace dgp::grader::entries {
@@ -94,5 +95,14 @@ TestCase query_test(std::string id, std::string title, TestKind kind, double poi
 // box, a third at vertices, a third on edges (parts/a6_queries_catalog.cpp).
 std::vector<QueryItem> mesh_point_queries(QueryKind kind, const Mesh& mesh, std::uint64_t seed,
                                           std::size_t count);
+
+// A2: `scheme` (linear_subdivide, ...) with `settings` ("levels=2") on `mesh`.
+TestCase subdivision_test(std::string id, std::string title, TestKind kind, double points,
+                          std::string_view scheme, std::vector<std::string> settings,
+                          MeshMaker mesh);
+// A closed triangle mesh whose two poles have valence n; a closed prism of two n-gons
+// (parts/a2_subdivision_catalog.cpp).
+Mesh bipyramid(int n);
+Mesh prism(int n);
 
 }  // namespace dgp::grader::entries

@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "grader/generators.h"
+#include "grader/parts/a2_subdivision.h"
 #include "grader/protocol_json.h"
 #include "grader/runner.h"
 #include "mesh/builder.h"
@@ -116,6 +117,7 @@ Task make_task(const TestCase& test, const Mesh& input, std::vector<OperationSpe
 Expected compute_expected(const TestCase& test, const Mesh& input) {
   // A6 query tests are judged against the framework's queries (judge_queries): nothing to
   // expect but the input's fingerprint, so their files stay tiny and need no reference.
+  if (is_subdivision_test(test)) return subdivision_expected(test, input);
   if (!is_local_ops_test(test)) return {};
   if (!reference_available())
     throw Error("compute_expected: " + test.id + ": the reference is not linked into this program");

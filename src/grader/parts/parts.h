@@ -10,7 +10,8 @@
 
 #define DGP_GRADER_PARTS(X) \
   X(a1_local_ops)           \
-  X(a6_queries)
+  X(a6_queries)             \
+  X(a2_subdivision)
 
 namespace dgp::grader {
 

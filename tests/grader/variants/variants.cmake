@@ -262,3 +262,47 @@ dgp_variant(mesh_tie_mixes_faces FILE queries/queries.cpp ONLY "A6.*"
   REPLACE [[    if (q.distance <= best.distance) best.face = f.index();
     if (q.distance < best.distance) best.point = q.point, best.distance = q.distance;]]
   WHAT "naive mesh query that, on a tie, returns one face's point with the other face")
+
+# A2: one variant per rule of each scheme, and the two ways of getting the order wrong.
+dgp_variant(loop_edge_weight FILE subdivision/loop.cpp ONLY "A2.loop.*"
+  FIND [[: 0.375 * ends + 0.125 * (h.next().tip().position() +]]
+  REPLACE [[: 0.25 * ends + 0.25 * (h.next().tip().position() +]]
+  WHAT "Loop edge point with 1/4, 1/4, 1/4, 1/4 instead of 3/8, 3/8, 1/8, 1/8")
+dgp_variant(loop_valence3_weight FILE subdivision/loop.cpp ONLY "A2.loop.*"
+  FIND [[return n == 3 ? 3.0 / 16.0 : 3.0 / (8.0 * n);]]
+  REPLACE [[return 3.0 / (8.0 * n);]]
+  WHAT "Loop vertex weight u = 3/(8n) also for valence 3 (Warren's 3/16 forgotten)")
+dgp_variant(loop_weights_swapped FILE subdivision/loop.cpp ONLY "A2.loop.*"
+  FIND [[if (weights == LoopWeights::warren) return]]
+  REPLACE [[if (weights != LoopWeights::warren) return]]
+  WHAT "Loop with Warren's and Loop's vertex weights swapped")
+dgp_variant(loop_ignores_fixed_boundary FILE subdivision/loop.cpp ONLY "A2.loop.*"
+  FIND [[target = options.fixed_boundary ? v.position() : subdivision::boundary_vertex_rule(v);]]
+  REPLACE [[target = subdivision::boundary_vertex_rule(v);]]
+  WHAT "Loop that moves boundary vertices despite fixed_boundary=true")
+dgp_variant(loop_reads_new_positions FILE subdivision/loop.cpp ONLY "A2.loop.*"
+  FIND [[    target = (1.0 - n * u) * v.position() + u * sum;
+]] REPLACE [[    target = (1.0 - n * u) * v.position() + u * sum;
+    mesh.vertex(v.index()).set_position(target);  // written before its neighbours are computed
+]]
+  WHAT "Loop that writes each vertex's position before the others are computed (reads new positions)")
+dgp_variant(loop_skips_a_flip FILE subdivision/loop.cpp ONLY "A2.loop.*"
+  FIND [[if (!ops.flip(mesh.edge(i)))]]
+  REPLACE [[if (i != to_flip.front() && !ops.flip(mesh.edge(i)))]]
+  WHAT "Loop that skips the first flip (connectivity wrong)")
+dgp_variant(boundary_vertex_weights FILE subdivision/common.cpp ONLY "A2.*"
+  FIND [[return 0.75 * v.position() + 0.125 * (out.tip().position() + out.prev().vertex().position());]]
+  REPLACE [[return 0.5 * v.position() + 0.25 * (out.tip().position() + out.prev().vertex().position());]]
+  WHAT "boundary vertex rule 1/4, 1/2, 1/4 instead of 1/8, 3/4, 1/8 (Loop and Catmull-Clark)")
+dgp_variant(catmull_clark_edge_midpoint FILE subdivision/catmull_clark.cpp ONLY "A2.catmull_clark.*"
+  FIND [[: 0.25 * (ends + face_point[h.face().index()] + face_point[t.face().index()]);]]
+  REPLACE [[: 0.5 * ends + 0.0 * (face_point[h.face().index()] + face_point[t.face().index()]);]]
+  WHAT "Catmull-Clark interior edge point at the midpoint (face points left out)")
+dgp_variant(catmull_clark_vertex_weights FILE subdivision/catmull_clark.cpp ONLY "A2.catmull_clark.*"
+  FIND [[(q + 2.0 * r + double(n - 3) * s) / double(n);]]
+  REPLACE [[(q + r + double(n - 2) * s) / double(n);]]
+  WHAT "Catmull-Clark vertex point (Q + R + (n-2)S)/n instead of (Q + 2R + (n-3)S)/n")
+dgp_variant(quad_split_skips_a_face FILE subdivision/common.cpp ONLY "A2.*"
+  FIND [[if (!mesh.is_erased(ElementKind::Face, i)) ops.quadrangulate(mesh.face(i));]]
+  REPLACE [[if (i > 0 && !mesh.is_erased(ElementKind::Face, i)) ops.quadrangulate(mesh.face(i));]]
+  WHAT "linear and Catmull-Clark that leave face 0 unsplit (connectivity wrong)")
