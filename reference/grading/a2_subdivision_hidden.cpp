@@ -28,7 +28,7 @@ void add_a2_subdivision_hidden_tests(std::vector<TestCase>& tests) {
       "catmull_clark_subdivide", {"levels=2"}, jittered_by_seed([] { return icosphere(1); }))));
   tests.push_back(hidden(subdivision_test(
       "A2.catmull_clark.hidden_cylinder",
-      "catmull_clark_subdivide: an open cylinder (two boundary loops)", K::Random, 3,
+      "catmull_clark_subdivide: an open cylinder (two boundary loops)", K::Random, 2,
       "catmull_clark_subdivide", {}, jittered_by_seed([] { return cylinder(12, 3); }))));
   tests.push_back(hidden(subdivision_test(
       "A2.loop.hidden_disk", "loop_subdivide levels=2 weights=loop: a jittered disk", K::Random,
@@ -40,7 +40,7 @@ void add_a2_subdivision_hidden_tests(std::vector<TestCase>& tests) {
       jittered_by_seed([] { return grid(5, 4); }))));
   tests.push_back(hidden(subdivision_test(
       "A2.loop.hidden_high_valence", "loop_subdivide: a bipyramid whose poles have valence 17",
-      K::Random, 3, "loop_subdivide", {}, jittered_by_seed([] { return bipyramid(17); }, 0.1))));
+      K::Random, 2, "loop_subdivide", {}, jittered_by_seed([] { return bipyramid(17); }, 0.1))));
 }
 
 }  // namespace dgp::grader

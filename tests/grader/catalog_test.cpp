@@ -14,10 +14,18 @@
 #include "grader/expected.h"
 #include "grader/judge.h"
 #include "grader/part.h"
+#include "grader/parts/a2_subdivision.h"
 #include "grader/runner_ops.h"
 #include "mesh/validate.h"
 
 namespace dgp::grader {
+
+// An A2 test's settings are valid for its scheme (functions.h check_settings).
+bool check_nothrow_settings(const TestCase& test) {
+  const SubdivisionSpec& spec = subdivision_spec(test);
+  check_settings(*spec.scheme, spec.settings);
+  return true;
+}
 
 TEST_CASE("catalog ids are unique, well formed and name their assignment", "[grader][catalog]") {
   const std::vector<TestCase> tests = catalog();
@@ -37,6 +45,8 @@ TEST_CASE("catalog ids are unique, well formed and name their assignment", "[gra
     CHECK_NOTHROW(part_grader(test.part));  // every test belongs to a part of the list
     if (is_query_test(test))
       CHECK(bool(query_spec(test).make_queries));
+    else if (is_subdivision_test(test))
+      CHECK(subdivision_spec(test).scheme->part() == "A2");
     else
       CHECK((local_ops_spec(test).random.count > 0 || bool(local_ops_spec(test).make_operations)));
   }
@@ -62,11 +72,14 @@ TEST_CASE("every A1 operation has easy, boundary, refusal and random tests", "[g
   }
 }
 
-TEST_CASE("points per assignment: A1 is 100, its extra credit A1x 15, A6 50", "[grader][catalog]") {
+TEST_CASE("points per assignment: A1 is 100, its extra credit A1x 15, A6 50, A2 65",
+          "[grader][catalog]") {
   const std::vector<AssignmentPoints> totals = points_per_assignment(catalog());
-  REQUIRE(totals.size() == 3);
+  REQUIRE(totals.size() == 4);
   CHECK(totals[2].assignment == "A6");
   CHECK(totals[2].points == Approx(has_hidden_tests() ? 50 : 40));
+  CHECK(totals[3].assignment == "A2");
+  CHECK(totals[3].points == Approx(has_hidden_tests() ? 65 : 50));
   CHECK(totals[0].assignment == "A1");
   CHECK_FALSE(totals[0].extra_credit);
   CHECK(totals[1].assignment == "A1x");
@@ -98,6 +111,8 @@ TEST_CASE("every test's input is a valid mesh and its fixed operation is address
     CHECK(validate(input).ok());
     if (is_query_test(test))
       CHECK_FALSE(query_spec(test).make_queries(input, test.seed).empty());
+    else if (is_subdivision_test(test))
+      CHECK(check_nothrow_settings(test));
     else if (local_ops_spec(test).random.count == 0) {
       const std::vector<OperationSpec> ops = local_ops_spec(test).make_operations(input, test.seed);
       CHECK(ops.size() == components(input).size());
@@ -130,8 +145,8 @@ TEST_CASE("the reference refuses every round of a refusal case and no round of a
 }
 
 // The rows of the handout's table of graded tests: "| `id` | points | title |".
-std::vector<std::string> handout_rows() {
-  std::ifstream in(std::string(DGP_SOURCE_DIR) + "/handouts/A1-local-operations.md");
+std::vector<std::string> handout_rows(const std::string& handout) {
+  std::ifstream in(std::string(DGP_SOURCE_DIR) + "/handouts/" + handout);
   REQUIRE(in);
   std::vector<std::string> rows;
   bool inside = false;
@@ -159,9 +174,26 @@ TEST_CASE("the handout's table of graded tests is the catalog's visible A1 tests
                          " |");
   }
   REQUIRE(expected.size() >= 30);
-  const std::vector<std::string> rows = handout_rows();
+  const std::vector<std::string> rows = handout_rows("A1-local-operations.md");
   for (std::size_t k = 0; k < std::max(rows.size(), expected.size()); ++k) {
     INFO("row " << k + 1 << " of the table in handouts/A1-local-operations.md §7");
+    CHECK((k < rows.size() ? rows[k] : "(missing)") ==
+          (k < expected.size() ? expected[k] : "(none: the catalog has no more)"));
+  }
+}
+
+TEST_CASE("the A2 handout's table of graded tests is the catalog's visible A2 tests",
+          "[grader][catalog][handout]") {
+  std::vector<std::string> expected;
+  for (const TestCase& test : catalog()) {
+    if (test.assignment == "A2" && test.visibility == Visibility::Visible)
+      expected.push_back("| `" + test.id + "` | " + points_text(test.points) + " | " + test.title +
+                         " |");
+  }
+  REQUIRE(expected.size() >= 12);
+  const std::vector<std::string> rows = handout_rows("A2-subdivision.md");
+  for (std::size_t k = 0; k < std::max(rows.size(), expected.size()); ++k) {
+    INFO("row " << k + 1 << " of the table in handouts/A2-subdivision.md §7");
     CHECK((k < rows.size() ? rows[k] : "(missing)") ==
           (k < expected.size() ? expected[k] : "(none: the catalog has no more)"));
   }

@@ -18,6 +18,10 @@ if(TARGET dgp_reference)
   dgp_add_test(grader_a6_test ${CMAKE_CURRENT_SOURCE_DIR}/catalog_a6_test.cpp)
   target_link_libraries(grader_a6_test PRIVATE dgp_grader dgp_reference dgp_student)
   add_dependencies(grader_a6_test dgp-runner)
+  # A2 (subdivision) in the grader: catalog coverage, protocol, grade() and the judge.
+  dgp_add_test(grader_a2_test ${CMAKE_CURRENT_SOURCE_DIR}/catalog_a2_test.cpp)
+  target_link_libraries(grader_a2_test PRIVATE dgp_grader dgp_reference dgp_student)
+  add_dependencies(grader_a2_test dgp-runner dgp-reference-runner)
 endif()
 
 # dgp grade / dgp replay through the binary, as a user runs them.

@@ -87,6 +87,9 @@ void add_a2_subdivision_tests(std::vector<TestCase>& tests) {
       "A2.linear.polygons_boundary",
       "linear_subdivide: a hexagon surrounded by triangles (polygons, boundary)", K::Boundary, 2,
       kLinear, {}, jittered_by_seed(hexagon_fan)));
+  tests.push_back(subdivision_test(
+      "A2.linear.high_valence", "linear_subdivide: a fan of 12 triangles (a vertex of valence 12)",
+      K::Boundary, 2, kLinear, {}, jittered_by_seed([] { return disk(1, 12); }, 0.1)));
   tests.push_back(subdivision_test("A2.linear.two_levels",
                                    "linear_subdivide levels=2: a pentagonal prism", K::Easy, 2,
                                    kLinear, {"levels=2"}, fixed([] { return prism(5); })));
