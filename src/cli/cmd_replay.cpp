@@ -24,6 +24,7 @@
 #include "grader/catalog.h"
 #include "grader/expected.h"
 #include "grader/judge.h"
+#include "grader/parts/a2_subdivision.h"
 #include "grader/replay_step.h"
 #include "grader/runner.h"
 #include "mesh/io.h"
@@ -120,6 +121,35 @@ int replay_queries(const grader::TestCase& test, const Mesh& input, const std::s
   return verdict.passed ? kSuccess : kInvalid;
 }
 
+// A2: the test's scheme run by the track in this process, judged like the grader.
+int replay_subdivision(const grader::TestCase& test, const Mesh& input,
+                       const std::string& input_path, const ReplayArgs& args) {
+  const bool from_files = args.expected_files || !grader::reference_available();
+  const grader::Expected expected =
+      from_files ? grader::load_expected(test, input, grader::default_expected_dir())
+                 : grader::compute_expected(test, input);
+  const fs::path dir = args.out;
+  write_mesh(expected.mesh, (dir / (test.id + ".expected.obj")).string());
+  const grader::SubdivisionSpec& spec = grader::subdivision_spec(test);
+  grader::Task task = grader::make_task(test, args.track);
+  grader::set_subdivision_task(task, {std::string(spec.scheme->name), spec.settings});
+  grader::write_task(task, dir / "task.json");
+  Mesh yours = input;
+  const grader::SubdivisionResult result =
+      grader::subdivision_result(grader::execute_task(task, yours));
+  std::cout << test.id << ": " << test.title << "\nseed " << test.seed << "\ninput: " << input_path
+            << "\nran: " << grader::to_string(result.status) << '\n';
+  const std::string yours_path = (dir / (test.id + ".yours.obj")).string();
+  if (validate(yours).ok()) write_mesh(yours, yours_path);
+  const std::optional<Mesh> previous = grader::subdivision_previous_level(test, input);
+  const grader::Verdict verdict = grader::judge_subdivision(
+      test, expected.mesh, previous ? &*previous : nullptr, result, yours);
+  std::cout << (verdict.passed ? "passed" : "FAILED: " + terminal_safe(verdict.reason)) << '\n';
+  if (!verdict.passed) std::cout << terminal_safe_block(verdict.details, "");
+  if (args.view) open_viewer(fs::exists(yours_path) ? yours_path : input_path);
+  return verdict.passed ? kSuccess : kInvalid;
+}
+
 int run_replay(const ReplayArgs& args) {
   const grader::TestCase test = find_test(args.id);
   const fs::path dir = args.out;
@@ -128,6 +158,8 @@ int run_replay(const ReplayArgs& args) {
   write_mesh(grader::make_input(test), input_path);
   const Mesh input = read_mesh(input_path).mesh;
   if (grader::is_query_test(test)) return replay_queries(test, input, input_path, args);
+  if (grader::is_subdivision_test(test))
+    return replay_subdivision(test, input, input_path, args);
   const bool from_files = args.expected_files || !grader::reference_available();
   const grader::Expected expected =
       from_files ? grader::load_expected(test, input, grader::default_expected_dir())

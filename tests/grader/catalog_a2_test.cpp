@@ -48,7 +48,7 @@ Ran ran(const std::string& id, const std::string& track = "reference") {
 }
 
 Verdict judged(const Ran& r, const Mesh& mesh) {
-  return judge_subdivision(r.test, r.input, r.expected, &r.input, r.result, mesh);
+  return judge_subdivision(r.test, r.expected, &r.input, r.result, mesh);
 }
 
 bool contains(const std::string& text, const std::string& part) {
@@ -194,7 +194,7 @@ TEST_CASE("A2 judge: another connectivity, or a run that did not finish, fails b
   CHECK(verdict.reason == "connectivity differs");
   Ran stub = ran("A2.loop.icosphere", "student");
   CHECK(stub.result.status == OutcomeStatus::NotImplemented);
-  verdict = judge_subdivision(stub.test, stub.input, stub.expected, &stub.input, stub.result,
+  verdict = judge_subdivision(stub.test, stub.expected, &stub.input, stub.result,
                               stub.mesh);
   CHECK(verdict.reason == "not implemented");
   CHECK(contains(verdict.details, "loop_subdivide is not implemented yet (handout A2 §4)"));

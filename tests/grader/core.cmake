@@ -70,5 +70,11 @@ if(TARGET dgp_reference)
   dgp_grader_cli_test("replay an A6 test on the stubs" CODE 1
                       ARGS replay A6.bvh.structure -o ${grader_work}/replay6
                       STDOUT "FAILED: not implemented")
+  dgp_grader_cli_test("replay an A2 test on the reference" CODE 0
+                      ARGS replay A2.loop.two_levels --track reference -o ${grader_work}/replay2
+                      STDOUT "ran: returned\npassed")
+  dgp_grader_cli_test("replay an A2 test on the stubs" CODE 1
+                      ARGS replay A2.catmull_clark.cube -o ${grader_work}/replay2
+                      STDOUT "FAILED: not implemented\ncatmull_clark_subdivide is not implemented yet [(]handout A2 §3[)]")
 endif()
 dgp_grader_cli_test("replay unknown test" CODE 2 ARGS replay A9.nothing STDERR "no graded test 'A9.nothing'")

@@ -48,20 +48,6 @@ Mesh reference_result(const TestCase& test, const Mesh& input,
   return mesh;
 }
 
-// The mesh the last level starts from: the input for one level, else the reference's
-// result one level short (nullopt when the reference is not linked).
-std::optional<Mesh> previous_level(const TestCase& test, const Mesh& input) {
-  const SubdivisionSpec& spec = subdivision_spec(test);
-  const int levels = levels_of(spec);
-  if (levels <= 1) return input;
-  if (!reference_available()) return std::nullopt;
-  std::vector<std::string> settings;
-  for (const std::string& s : spec.settings)
-    if (s.rfind("levels=", 0) != 0) settings.push_back(s);
-  settings.push_back("levels=" + std::to_string(levels - 1));
-  return reference_result(test, input, settings);
-}
-
 class SubdivisionGrader final : public PartGrader {
  public:
   std::string_view name() const override { return kSubdivisionPart; }
@@ -71,7 +57,7 @@ class SubdivisionGrader final : public PartGrader {
     const Expected expected = context.expected_from_files
                                   ? load_expected(test, input, context.expected_dir)
                                   : subdivision_expected(test, input);
-    const std::optional<Mesh> previous = previous_level(test, input);
+    const std::optional<Mesh> previous = subdivision_previous_level(test, input);
     Task task = make_task(test, context.track);
     set_subdivision_task(task, {std::string(spec.scheme->name), spec.settings});
     write_task(task, context.folder / "task.json");
@@ -89,7 +75,7 @@ class SubdivisionGrader final : public PartGrader {
       return {false, "garbled result",
               std::string("the runner's result cannot be read: ") + error.what()};
     }
-    return judge_subdivision(test, input, expected.mesh, previous ? &*previous : nullptr, yours,
+    return judge_subdivision(test, expected.mesh, previous ? &*previous : nullptr, yours,
                              your_mesh);
   }
 };
@@ -103,6 +89,18 @@ const SubdivisionSpec& subdivision_spec(const TestCase& test) {
 
 bool is_subdivision_test(const TestCase& test) {
   return std::any_cast<SubdivisionSpec>(&test.spec);
+}
+
+std::optional<Mesh> subdivision_previous_level(const TestCase& test, const Mesh& input) {
+  const SubdivisionSpec& spec = subdivision_spec(test);
+  const int levels = levels_of(spec);
+  if (levels <= 1) return input;
+  if (!reference_available()) return std::nullopt;
+  std::vector<std::string> settings;
+  for (const std::string& s : spec.settings)
+    if (s.rfind("levels=", 0) != 0) settings.push_back(s);
+  settings.push_back("levels=" + std::to_string(levels - 1));
+  return reference_result(test, input, settings);
 }
 
 Expected subdivision_expected(const TestCase& test, const Mesh& input) {
@@ -242,10 +240,9 @@ double max_distance(const Mesh& yours, const Mesh& expected, const std::vector<I
 
 }  // namespace
 
-Verdict judge_subdivision(const TestCase& test, const Mesh& input, const Mesh& expected,
+Verdict judge_subdivision(const TestCase& test, const Mesh& expected,
                           const Mesh* previous, const SubdivisionResult& yours,
                           const Mesh& your_mesh) {
-  (void)input;
   if (yours.status != OutcomeStatus::Returned) return failed_run(yours);
   if (std::optional<Verdict> problem = whole_mesh_problem(your_mesh, expected)) return *problem;
   if (your_mesh.vertex_slots() == 0 || your_mesh.is_erased(ElementKind::Vertex, 0) ||

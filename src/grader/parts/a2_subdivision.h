@@ -14,6 +14,7 @@
 #include "assignment/functions.h"
 #include "assignment/ops.h"
 #include "grader/protocol.h"
+#include "mesh/mesh.h"
 
 namespace dgp::grader {
 
@@ -63,13 +64,16 @@ SubdivisionResult run_subdivision(const Task& task, const SubdivisionTask& paylo
 // The reference's result for `test` on `input`, run in this process (expected.h).
 // \throw Error when the reference is not linked or fails.
 Expected subdivision_expected(const TestCase& test, const Mesh& input);
+// The mesh the test's last level starts from: the input for one level, else the
+// reference's result one level short; nullopt when the reference is not linked.
+std::optional<Mesh> subdivision_previous_level(const TestCase& test, const Mesh& input);
 
 // Judges your result: how the scheme ended, validity, connectivity isomorphic to
 // `expected` (anchored at old vertex 0, which every scheme keeps), then positions within
 // the test's tolerance of the diagonal; a differing position is told with its vertex, its
 // old neighbours and the rule that applies. `previous` is the mesh the last level started
 // from (for the rule), when known [O(V + H + F)].
-Verdict judge_subdivision(const TestCase& test, const Mesh& input, const Mesh& expected,
+Verdict judge_subdivision(const TestCase& test, const Mesh& expected,
                           const Mesh* previous, const SubdivisionResult& yours,
                           const Mesh& your_mesh);
 
