@@ -31,8 +31,8 @@ void add_a2_subdivision_hidden_tests(std::vector<TestCase>& tests) {
       "catmull_clark_subdivide: an open cylinder (two boundary loops)", K::Random, 2,
       "catmull_clark_subdivide", {}, jittered_by_seed([] { return cylinder(12, 3); }))));
   tests.push_back(hidden(subdivision_test(
-      "A2.loop.hidden_disk", "loop_subdivide levels=2 weights=loop: a jittered disk", K::Random,
-      3, "loop_subdivide", {"levels=2", "weights=loop"},
+      "A2.loop.hidden_disk", "loop_subdivide levels=2 weights=loop: a jittered disk", K::Random, 3,
+      "loop_subdivide", {"levels=2", "weights=loop"},
       jittered_by_seed([] { return disk(3, 7); }))));
   tests.push_back(hidden(subdivision_test(
       "A2.loop.hidden_grid", "loop_subdivide levels=2 fixed_boundary=true: a triangle grid",

@@ -194,8 +194,7 @@ TEST_CASE("A2 judge: another connectivity, or a run that did not finish, fails b
   CHECK(verdict.reason == "connectivity differs");
   Ran stub = ran("A2.loop.icosphere", "student");
   CHECK(stub.result.status == OutcomeStatus::NotImplemented);
-  verdict = judge_subdivision(stub.test, stub.expected, &stub.input, stub.result,
-                              stub.mesh);
+  verdict = judge_subdivision(stub.test, stub.expected, &stub.input, stub.result, stub.mesh);
   CHECK(verdict.reason == "not implemented");
   CHECK(contains(verdict.details, "loop_subdivide is not implemented yet (handout A2 §4)"));
   CHECK(judged(r, r.input).reason == "mesh differs");  // the input itself: other counts

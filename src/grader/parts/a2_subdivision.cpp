@@ -52,7 +52,8 @@ class SubdivisionGrader final : public PartGrader {
  public:
   std::string_view name() const override { return kSubdivisionPart; }
 
-  Verdict grade(const TestCase& test, const Mesh& input, const PartContext& context) const override {
+  Verdict grade(const TestCase& test, const Mesh& input,
+                const PartContext& context) const override {
     const SubdivisionSpec& spec = subdivision_spec(test);
     const Expected expected = context.expected_from_files
                                   ? load_expected(test, input, context.expected_dir)
@@ -190,8 +191,8 @@ std::string explain(const SubdivisionSpec& spec, const Mesh& expected, Index r,
              std::to_string(h.next().tip().index()) + ", " +
              std::to_string(h.twin().next().tip().index());
     }
-    return "it is the edge point of old edge " + edge + " (old neighbours " +
-           index_list(ends) + "); rule: " + rule;
+    return "it is the edge point of old edge " + edge + " (old neighbours " + index_list(ends) +
+           "); rule: " + rule;
   }
   // A face point: the corners of its old face are the ends of its edge points' old edges.
   std::vector<Index> corners;
@@ -208,8 +209,7 @@ Verdict failed_run(const SubdivisionResult& yours) {
   switch (yours.status) {
     case OutcomeStatus::NotImplemented:
       return {false, "not implemented", student_message(yours.message)};
-    case OutcomeStatus::Threw:
-      return {false, "threw an exception", student_message(yours.message)};
+    case OutcomeStatus::Threw: return {false, "threw an exception", student_message(yours.message)};
     default: {
       const bool broke = yours.stop_reason == OpsStopped::Reason::InvariantBroken;
       return {false, broke ? "broke an invariant" : "stopped", student_message(yours.message)};
@@ -240,23 +240,23 @@ double max_distance(const Mesh& yours, const Mesh& expected, const std::vector<I
 
 }  // namespace
 
-Verdict judge_subdivision(const TestCase& test, const Mesh& expected,
-                          const Mesh* previous, const SubdivisionResult& yours,
-                          const Mesh& your_mesh) {
+Verdict judge_subdivision(const TestCase& test, const Mesh& expected, const Mesh* previous,
+                          const SubdivisionResult& yours, const Mesh& your_mesh) {
   if (yours.status != OutcomeStatus::Returned) return failed_run(yours);
   if (std::optional<Verdict> problem = whole_mesh_problem(your_mesh, expected)) return *problem;
   if (your_mesh.vertex_slots() == 0 || your_mesh.is_erased(ElementKind::Vertex, 0) ||
       your_mesh.vertex(0).is_isolated())
-    return {false, "connectivity differs", "your vertex 0 (old vertex 0, which every scheme "
-                                           "keeps) is gone or has no edge"};
+    return {false, "connectivity differs",
+            "your vertex 0 (old vertex 0, which every scheme "
+            "keeps) is gone or has no edge"};
   // Old vertex 0 is kept by every scheme: every halfedge out of yours is tried against the
   // reference's, and of the matches (a symmetric mesh has several) the closest is judged.
   CompareOptions connectivity;
   connectivity.compare_positions = false;
   std::optional<Match> best, closest_miss;
   for (Halfedge h : your_mesh.vertex(0).outgoing()) {
-    CompareResult r = compare_meshes(your_mesh, h, expected, expected.vertex(0).halfedge(),
-                                     connectivity);
+    CompareResult r =
+        compare_meshes(your_mesh, h, expected, expected.vertex(0).halfedge(), connectivity);
     if (!r.equal) {
       if (!closest_miss || r.matched_halfedges > closest_miss->connectivity.matched_halfedges)
         closest_miss = Match{std::move(r), 0};
@@ -268,7 +268,8 @@ Verdict judge_subdivision(const TestCase& test, const Mesh& expected,
   if (!best)
     return {false, "connectivity differs",
             "your result is not the reference's mesh up to renumbering (walked from old vertex "
-            "0): " + closest_miss->connectivity.mismatch};
+            "0): " +
+                closest_miss->connectivity.mismatch};
   const double diagonal = std::max(bounding_box(expected).diagonal(), 1e-300);
   const double tolerance = test.position_tolerance * diagonal;
   if (best->max_distance <= tolerance) return {true, "passed", ""};
@@ -281,7 +282,8 @@ Verdict judge_subdivision(const TestCase& test, const Mesh& expected,
       details << "your vertex " << map[v.index()] << " is at " << point(p)
               << ", the reference's vertex " << v.index() << " at " << point(v.position())
               << " (distance " << d << ", tolerance " << tolerance << ")";
-      if (previous) details << ": " << explain(subdivision_spec(test), expected, v.index(), *previous);
+      if (previous)
+        details << ": " << explain(subdivision_spec(test), expected, v.index(), *previous);
       return {false, "positions differ", details.str()};
     }
   }

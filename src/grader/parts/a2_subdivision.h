@@ -73,8 +73,7 @@ std::optional<Mesh> subdivision_previous_level(const TestCase& test, const Mesh&
 // the test's tolerance of the diagonal; a differing position is told with its vertex, its
 // old neighbours and the rule that applies. `previous` is the mesh the last level started
 // from (for the rule), when known [O(V + H + F)].
-Verdict judge_subdivision(const TestCase& test, const Mesh& expected,
-                          const Mesh* previous, const SubdivisionResult& yours,
-                          const Mesh& your_mesh);
+Verdict judge_subdivision(const TestCase& test, const Mesh& expected, const Mesh* previous,
+                          const SubdivisionResult& yours, const Mesh& your_mesh);
 
 }  // namespace dgp::grader

@@ -83,10 +83,10 @@ constexpr std::string_view kLoop = "loop_subdivide";
 void add_a2_subdivision_tests(std::vector<TestCase>& tests) {
   tests.push_back(subdivision_test("A2.linear.cube", "linear_subdivide: a cube (closed, quads)",
                                    K::Easy, 2, kLinear, {}, fixed(cube)));
-  tests.push_back(subdivision_test(
-      "A2.linear.polygons_boundary",
-      "linear_subdivide: a hexagon surrounded by triangles (polygons, boundary)", K::Boundary, 2,
-      kLinear, {}, jittered_by_seed(hexagon_fan)));
+  tests.push_back(
+      subdivision_test("A2.linear.polygons_boundary",
+                       "linear_subdivide: a hexagon surrounded by triangles (polygons, boundary)",
+                       K::Boundary, 2, kLinear, {}, jittered_by_seed(hexagon_fan)));
   tests.push_back(subdivision_test(
       "A2.linear.high_valence", "linear_subdivide: a fan of 12 triangles (a vertex of valence 12)",
       K::Boundary, 2, kLinear, {}, jittered_by_seed([] { return disk(1, 12); }, 0.1)));
@@ -96,10 +96,10 @@ void add_a2_subdivision_tests(std::vector<TestCase>& tests) {
   tests.push_back(subdivision_test("A2.catmull_clark.cube",
                                    "catmull_clark_subdivide: a cube (closed, valence 3)", K::Easy,
                                    3, kCatmullClark, {}, fixed(cube)));
-  tests.push_back(subdivision_test(
-      "A2.catmull_clark.polygons",
-      "catmull_clark_subdivide: a hexagonal prism (hexagons and quads, closed)", K::Easy, 3,
-      kCatmullClark, {}, jittered_by_seed([] { return prism(6); })));
+  tests.push_back(
+      subdivision_test("A2.catmull_clark.polygons",
+                       "catmull_clark_subdivide: a hexagonal prism (hexagons and quads, closed)",
+                       K::Easy, 3, kCatmullClark, {}, jittered_by_seed([] { return prism(6); })));
   tests.push_back(subdivision_test(
       "A2.catmull_clark.boundary",
       "catmull_clark_subdivide: a quad grid (boundary, corners of valence 2)", K::Boundary, 3,
@@ -108,10 +108,10 @@ void add_a2_subdivision_tests(std::vector<TestCase>& tests) {
       "A2.catmull_clark.polygons_boundary",
       "catmull_clark_subdivide: a hexagon surrounded by triangles (polygons, boundary)",
       K::Boundary, 3, kCatmullClark, {}, jittered_by_seed(hexagon_fan)));
-  tests.push_back(subdivision_test(
-      "A2.catmull_clark.high_valence",
-      "catmull_clark_subdivide: a UV sphere whose poles have valence 14", K::Easy, 3,
-      kCatmullClark, {}, fixed([] { return uv_sphere(14, 5); })));
+  tests.push_back(
+      subdivision_test("A2.catmull_clark.high_valence",
+                       "catmull_clark_subdivide: a UV sphere whose poles have valence 14", K::Easy,
+                       3, kCatmullClark, {}, fixed([] { return uv_sphere(14, 5); })));
   tests.push_back(subdivision_test("A2.catmull_clark.two_levels",
                                    "catmull_clark_subdivide levels=2: a tetrahedron", K::Easy, 3,
                                    kCatmullClark, {"levels=2"}, fixed(tetrahedron)));
@@ -131,10 +131,9 @@ void add_a2_subdivision_tests(std::vector<TestCase>& tests) {
       "A2.loop.high_valence_boundary",
       "loop_subdivide: a fan of 12 triangles (interior valence 12, boundary)", K::Boundary, 3,
       kLoop, {}, jittered_by_seed([] { return disk(1, 12); }, 0.1)));
-  tests.push_back(subdivision_test("A2.loop.weights_loop",
-                                   "loop_subdivide weights=loop: a jittered icosphere", K::Easy, 3,
-                                   kLoop, {"weights=loop"},
-                                   jittered_by_seed([] { return icosphere(1); })));
+  tests.push_back(subdivision_test(
+      "A2.loop.weights_loop", "loop_subdivide weights=loop: a jittered icosphere", K::Easy, 3,
+      kLoop, {"weights=loop"}, jittered_by_seed([] { return icosphere(1); })));
   tests.push_back(subdivision_test(
       "A2.loop.fixed_boundary", "loop_subdivide fixed_boundary=true: a triangulated disk",
       K::Boundary, 3, kLoop, {"fixed_boundary=true"}, jittered_by_seed([] { return disk(2, 8); })));
