@@ -6,15 +6,8 @@
 # the runs. Exit status 1 when a command failed or a target was missed.
 set -euo pipefail
 
-root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-build="$root/build/bench"
-
-generator=()
-[ -f "$build/CMakeCache.txt" ] || generator=(-G Ninja)
-cmake -S "$root" -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release \
-  -DDGP_BUILD_BENCH=ON -DDGP_BUILD_TESTS=OFF -DDGP_CHECKED=OFF -DDGP_SANITIZE=OFF \
-  -DDGP_WERROR=ON >/dev/null
-cmake --build "$build" -j "$(nproc)" --target dgp dgp_bench_io_make dgp_bench_io_ours \
+. "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+bench_build dgp dgp_bench_io_make dgp_bench_io_ours \
   dgp_bench_io_openmesh
 
 data=$(mktemp -d)

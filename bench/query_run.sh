@@ -6,15 +6,8 @@
 # list of extra mesh files. Needs Debian's libcgal-dev. Exit 1 when a target is missed.
 set -euo pipefail
 
-root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-build="$root/build/bench"
-
-generator=()
-[ -f "$build/CMakeCache.txt" ] || generator=(-G Ninja)
-cmake -S "$root" -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release \
-  -DDGP_BUILD_BENCH=ON -DDGP_BUILD_TESTS=OFF -DDGP_CHECKED=OFF -DDGP_SANITIZE=OFF \
-  -DDGP_WERROR=ON >/dev/null
-cmake --build "$build" -j "$(nproc)" --target dgp_bench_query
+. "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+bench_build dgp_bench_query
 
 out="$build/query.json"
 "$build/bench/dgp_bench_query" --benchmark_out="$out" --benchmark_out_format=json "$@"

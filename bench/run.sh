@@ -9,14 +9,8 @@
 # failed.
 set -euo pipefail
 
-root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-build="$root/build/bench"
-
-generator=()
-[ -f "$build/CMakeCache.txt" ] || generator=(-G Ninja)
-cmake -S "$root" -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release \
-  -DDGP_BUILD_BENCH=ON -DDGP_BUILD_TESTS=OFF -DDGP_CHECKED=OFF -DDGP_SANITIZE=OFF \
-  -DDGP_WERROR=ON >/dev/null
+. "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+bench_build
 programs=${DGP_BENCH_PROGRAMS:-foundation local_ops}
 targets=()
 for program in $programs; do targets+=("dgp_bench_$program"); done

@@ -9,15 +9,8 @@
 # CPU time and less memory, for both schemes).
 set -euo pipefail
 
-root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-build="$root/build/bench"
-
-generator=()
-[ -f "$build/CMakeCache.txt" ] || generator=(-G Ninja)
-cmake -S "$root" -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release \
-  -DDGP_BUILD_BENCH=ON -DDGP_BUILD_TESTS=OFF -DDGP_CHECKED=OFF -DDGP_SANITIZE=OFF \
-  -DDGP_WERROR=ON >/dev/null
-cmake --build "$build" -j "$(nproc)" --target dgp_bench_subdivision_ours \
+. "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+bench_build dgp_bench_subdivision_ours \
   dgp_bench_subdivision_openmesh
 
 data=$(mktemp -d)
