@@ -1,8 +1,7 @@
 #include "fixtures.h"
 
-#include <malloc.h>
-
 #include <exception>
+#include <malloc.h>
 #include <map>
 #include <sstream>
 
@@ -21,9 +20,9 @@ std::string count_mismatch(const char* what, const Mesh& ours, const OmMesh& om)
       ours.n_faces() == om.n_faces())
     return {};
   std::ostringstream out;
-  out << what << ": counts differ: ours V" << ours.n_vertices() << " E" << ours.n_edges()
-      << " F" << ours.n_faces() << ", OpenMesh V" << om.n_vertices() << " E" << om.n_edges()
-      << " F" << om.n_faces();
+  out << what << ": counts differ: ours V" << ours.n_vertices() << " E" << ours.n_edges() << " F"
+      << ours.n_faces() << ", OpenMesh V" << om.n_vertices() << " E" << om.n_edges() << " F"
+      << om.n_faces();
   return out.str();
 }
 

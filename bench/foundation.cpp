@@ -1,12 +1,12 @@
 // Foundation benchmarks, each side by side with OpenMesh on the same data: building from a
 // soup, validation against one circulator traversal, garbage collection, traversal, and
 // memory per face. Names are task/side/dataset; bench/summarize.py pairs them.
-#include <benchmark/benchmark.h>
-
 #include <chrono>
 #include <cstdlib>
 #include <functional>
 #include <string>
+
+#include <benchmark/benchmark.h>
 
 #include "fixtures.h"
 #include "mesh/builder.h"
@@ -133,9 +133,8 @@ int repetitions() {
 enum class Clock { Manual, Real, Once };
 
 void add(const std::string& name, const Dataset& data, Clock clock, Body body) {
-  auto* b = benchmark::RegisterBenchmark(name.c_str(), [&data, body](benchmark::State& s) {
-    body(s, data);
-  });
+  auto* b = benchmark::RegisterBenchmark(name.c_str(),
+                                         [&data, body](benchmark::State& s) { body(s, data); });
   b->Unit(benchmark::kMillisecond);
   if (clock == Clock::Once) {
     b->Iterations(1);
@@ -151,7 +150,8 @@ void register_all(const Dataset& d) {
   const std::string s = "/" + d.name;
   add("build/ours" + s, d, Clock::Manual, build_ours);
   add("build/openmesh" + s, d, Clock::Manual, std::bind(build_openmesh_loops, _1, _2, false));
-  add("build/openmesh_reserve" + s, d, Clock::Manual, std::bind(build_openmesh_loops, _1, _2, true));
+  add("build/openmesh_reserve" + s, d, Clock::Manual,
+      std::bind(build_openmesh_loops, _1, _2, true));
   add("validate/ours" + s, d, Clock::Real, validate_ours);
   add("traverse/ours" + s, d, Clock::Real, traverse_ours);
   add("traverse/openmesh" + s, d, Clock::Real, traverse_openmesh);

@@ -19,8 +19,8 @@ int main(int argc, char** argv) {
     std::cerr << argv[1] << ": OpenMesh could not read it\n";
     return 1;
   }
-  std::cout << argv[1] << ": " << mesh.n_vertices() << " vertices, " << mesh.n_edges()
-            << " edges, " << mesh.n_faces() << " faces\n";
+  std::cout << argv[1] << ": " << mesh.n_vertices() << " vertices, " << mesh.n_edges() << " edges, "
+            << mesh.n_faces() << " faces\n";
   if (argc == 3) {
     const std::string out = argv[2];
     OpenMesh::IO::Options options;

@@ -12,8 +12,8 @@ int main(int argc, char** argv) {
   }
   try {
     const dgp::BuildResult built = dgp::read_mesh(argv[1]);
-    std::cout << argv[1] << ": " << built.mesh.n_vertices() << " vertices, "
-              << built.mesh.n_edges() << " edges, " << built.mesh.n_faces() << " faces\n";
+    std::cout << argv[1] << ": " << built.mesh.n_vertices() << " vertices, " << built.mesh.n_edges()
+              << " edges, " << built.mesh.n_faces() << " faces\n";
   } catch (const std::exception& error) {
     std::cerr << error.what() << '\n';
     return 1;

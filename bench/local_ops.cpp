@@ -111,8 +111,8 @@ struct OpRow {
   OmBatch openmesh;
 };
 constexpr OpRow kOpRows[] = {{"flip", flip_ours, flip_openmesh},
-                          {"split", split_ours, split_openmesh},
-                          {"collapse", collapse_ours, collapse_openmesh}};
+                             {"split", split_ours, split_openmesh},
+                             {"collapse", collapse_ours, collapse_openmesh}};
 
 // Runs every batch once on copies: both sides must apply the same number of operations and
 // end with the same counts, and ours must be valid.

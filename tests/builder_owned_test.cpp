@@ -15,7 +15,8 @@ void check_same_records(const Mesh& a, const Mesh& b) {
   REQUIRE(a.halfedge_slots() == b.halfedge_slots());
   REQUIRE(a.vertex_slots() == b.vertex_slots());
   REQUIRE(a.face_slots() == b.face_slots());
-  for (Index h = 0; h < a.halfedge_slots(); ++h) CHECK(a.halfedge_record(h) == b.halfedge_record(h));
+  for (Index h = 0; h < a.halfedge_slots(); ++h)
+    CHECK(a.halfedge_record(h) == b.halfedge_record(h));
   for (Index v = 0; v < a.vertex_slots(); ++v) {
     CHECK(a.vertex_halfedge(v) == b.vertex_halfedge(v));
     CHECK(a.vertex_position(v) == b.vertex_position(v));
@@ -47,7 +48,8 @@ TEST_CASE("build_mesh of a soup it may consume builds the same mesh", "[builder]
         check_same_records(moved.mesh, copied.mesh);
         CHECK(moved.vertex_map == copied.vertex_map);
         CHECK(moved.dropped_isolated == copied.dropped_isolated);
-        require_valid(moved.mesh, mode == IsolatedVertices::Keep && name == std::string("an isolated vertex"));
+        require_valid(moved.mesh,
+                      mode == IsolatedVertices::Keep && name == std::string("an isolated vertex"));
         CHECK(consumed == PolygonSoup{});
       }
     }
@@ -67,10 +69,10 @@ TEST_CASE("build_mesh of a soup it may consume reports what the copying build re
   // Triangles only, so the analysis runs without the face offsets: every face named in a
   // message must still be the right one.
   PolygonSoup bad = grid(6, 5, true);
-  bad.add_face({0, 1, 2});                        // edge (0, 1) a third time
-  bad.add_face({8, 7, 15});                       // against the orientation of its neighbours
-  bad.add_face({40, 41, 40});                     // repeated vertex
-  bad.add_face({2, 99, 3});                       // out of range
+  bad.add_face({0, 1, 2});     // edge (0, 1) a third time
+  bad.add_face({8, 7, 15});    // against the orientation of its neighbours
+  bad.add_face({40, 41, 40});  // repeated vertex
+  bad.add_face({2, 99, 3});    // out of range
   bad.positions[20].x = std::numeric_limits<double>::infinity();
   BuildOptions options;
   options.max_problems = 100;

@@ -1,6 +1,8 @@
 // The reference-vs-OpenMesh cross-check (src/crosscheck): rebuilding meshes in OpenMesh,
 // random local-operation sequences compared with OpenMesh's TriMesh, and a deliberately
 // different OpenMesh run that the check must catch.
+#include "crosscheck/crosscheck.h"
+
 #include <algorithm>
 #include <filesystem>
 #include <optional>
@@ -10,7 +12,6 @@
 #include <catch2/catch.hpp>
 
 #include "assignment/track.h"
-#include "crosscheck/crosscheck.h"
 #include "crosscheck/face_sets.h"
 #include "fixtures.h"
 #include "mesh/io.h"
@@ -26,7 +27,8 @@ std::vector<test::NamedMesh> scene_meshes() {
     if (entry.path().extension() == ".off") paths.push_back(entry.path());
   std::sort(paths.begin(), paths.end());
   std::vector<test::NamedMesh> meshes;
-  for (const auto& path : paths) meshes.push_back({path.filename().string(), read_mesh(path.string()).mesh});
+  for (const auto& path : paths)
+    meshes.push_back({path.filename().string(), read_mesh(path.string()).mesh});
   return meshes;
 }
 
@@ -103,7 +105,8 @@ TEST_CASE("face sets: cyclic order matters, the starting corner does not", "[cro
   CHECK(crosscheck::normalised({5, 2, 9}) == FaceKey{2, 9, 5});
   const std::vector<FaceKey> ours = {{0, 1, 2}}, reversed = {{0, 2, 1}};
   CHECK(crosscheck::face_set_difference(ours, ours).empty());
-  CHECK_THAT(crosscheck::face_set_difference(ours, reversed), Catch::Contains("(0 1 2) is only in ours"));
+  CHECK_THAT(crosscheck::face_set_difference(ours, reversed),
+             Catch::Contains("(0 1 2) is only in ours"));
 }
 
 TEST_CASE("local ops: random sequences agree with OpenMesh on primitives", "[crosscheck]") {

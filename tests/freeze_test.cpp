@@ -59,8 +59,7 @@ TEST_CASE("a setter reached through a const Mesh& of a frozen mesh throws", "[fr
   CHECK(mesh.vertex(0).position() == glm::dvec3(9, 9, 9));
 }
 
-TEST_CASE("every write to a frozen mesh throws naming its call, and changes nothing",
-          "[freeze]") {
+TEST_CASE("every write to a frozen mesh throws naming its call, and changes nothing", "[freeze]") {
   Mesh mesh = icosphere(1);
   const Raw before = raw(mesh);
   const Halfedge h = mesh.halfedge(6);
@@ -98,9 +97,7 @@ TEST_CASE("freezing nests, and belongs to the object, not to its copies", "[free
   Mesh mesh = icosphere(0);
   {
     const FreezeGuard outer(mesh);
-    {
-      const FreezeGuard inner(mesh);
-    }
+    { const FreezeGuard inner(mesh); }
     CHECK(mesh.is_frozen());  // the outer guard still holds it
     Mesh copy = mesh;
     CHECK_FALSE(copy.is_frozen());

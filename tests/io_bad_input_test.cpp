@@ -2,10 +2,9 @@
 // naming the file and the line or element, and seeded mutations of valid files never
 // crash, hang or throw anything but IOError.
 
+#include <limits>
 #include <sys/stat.h>
 #include <sys/wait.h>
-
-#include <limits>
 
 #include "io_test_util.h"
 
@@ -45,7 +44,11 @@ std::string binary_triangle(float y1, std::uint8_t count, std::vector<std::int32
 std::vector<BadFile> obj_cases() {
   const std::string t = kTriangleObj;
   return {
-      {"elf.obj", std::string("\x7f" "ELF\x02\x01\x01\0\0\0", 10), {"line 1", "unexpected byte 0x7f"}},
+      {"elf.obj",
+       std::string("\x7f"
+                   "ELF\x02\x01\x01\0\0\0",
+                   10),
+       {"line 1", "unexpected byte 0x7f"}},
       {"words.obj", t + "hello world\n", {"line 4", "unknown statement 'hello'"}},
       {"nan.obj", "v 0 0 0\nv 1 nan 0\n", {"line 2", "vertex 1: coordinate is not finite"}},
       {"inf.obj", "v 1e999 0 0\n", {"line 1", "vertex 0: coordinate is not finite"}},
@@ -68,15 +71,24 @@ std::vector<BadFile> off_cases() {
       {"absurd.off", "OFF\n1000000000000 1 0\n0 0 0\n", {"line 2", "1000000000000 vertices"}},
       {"short.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n", {"line 2", "truncated"}},
       {"truncated.off", "OFF\n3 1 0\n" + wide + wide, {"vertex 2", "file ends before this vertex"}},
-      {"no_faces.off", "OFF\n3 1 0\n" + wide + wide + wide, {"face 0", "file ends before this face"}},
-      {"nan.off", "OFF\n3 1 0\n0 0 0\n1 -nan 0\n0 1 0\n3 0 1 2\n", {"line 4", "vertex 1: coordinate is not finite"}},
-      {"range.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 9\n", {"line 6", "face 0: vertex index 9 is out of range"}},
+      {"no_faces.off",
+       "OFF\n3 1 0\n" + wide + wide + wide,
+       {"face 0", "file ends before this face"}},
+      {"nan.off",
+       "OFF\n3 1 0\n0 0 0\n1 -nan 0\n0 1 0\n3 0 1 2\n",
+       {"line 4", "vertex 1: coordinate is not finite"}},
+      {"range.off",
+       "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 9\n",
+       {"line 6", "face 0: vertex index 9 is out of range"}},
       {"few.off", tri + "3 0 1\n", {"line 6", "face 0: announces 3 corners but lists 2"}},
       {"degenerate.off", tri + "2 0 1\n", {"line 6", "face 0: has 2 corners"}},
-      {"garbage.off", "OFF\n3 1 0\n" + wide + std::string("\x01\x02\xff\0", 4) + wide,
+      {"garbage.off",
+       "OFF\n3 1 0\n" + wide + std::string("\x01\x02\xff\0", 4) + wide,
        {"line 4", "unexpected byte 0x01"}},
       {"four_d.off", "4OFF\n1 0 0\n0 0 0 0\n", {"line 1", "not supported"}},
-      {"trailing.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 0 1 2\n", {"line 7", "after the last face"}},
+      {"trailing.off",
+       "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 0 1 2\n",
+       {"line 7", "after the last face"}},
       {"words.off", "hello there\n", {"line 1", "expected 'OFF' or the counts"}},
       {"comments.off", "# nothing but a comment\n", {"header", "no header"}},
   };
@@ -87,28 +99,51 @@ std::vector<BadFile> ply_cases() {
   return {
       {"stl.ply", "solid cube\nfacet normal 0 0 1\n", {"header", "not a PLY file"}},
       {"no_end.ply", "ply\nformat ascii 1.0\nelement vertex 3\n", {"header", "no 'end_header'"}},
-      {"type.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty flaot x\nend_header\n0\n",
+      {"type.ply",
+       "ply\nformat ascii 1.0\nelement vertex 1\nproperty flaot x\nend_header\n0\n",
        {"header", "line 4", "unknown property type 'flaot'"}},
       {"version.ply", "ply\nformat ascii 2.0\nend_header\n", {"header", "line 2", "version"}},
-      {"no_z.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nend_header\n0 0\n",
+      {"no_z.ply",
+       "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nend_header\n0 "
+       "0\n",
        {"header", "'z'"}},
-      {"no_list.ply", a.substr(0, a.find("property list")) + "property int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n0\n",
+      {"no_list.ply",
+       a.substr(0, a.find("property list")) +
+           "property int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n0\n",
        {"header", "vertex_indices"}},
-      {"absurd.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 1000000000000\nproperty float x\n"
-                     "property float y\nproperty float z\nend_header\n\x01\x02\x03\x04",
+      {"absurd.ply",
+       "ply\nformat binary_little_endian 1.0\nelement vertex 1000000000000\nproperty float x\n"
+       "property float y\nproperty float z\nend_header\n\x01\x02\x03\x04",
        {"header", "1000000000000 items"}},
       {"absurd_list.ply", binary_triangle(0, 200, {0, 1, 2}), {"face 0", "announces 200 values"}},
-      {"truncated.ply", binary_triangle(0, 3, {0, 1, 2}, false), {"face 0", "file ends inside this element"}},
-      {"nan_binary.ply", binary_triangle(std::numeric_limits<float>::infinity(), 3, {0, 1, 2}),
+      {"truncated.ply",
+       binary_triangle(0, 3, {0, 1, 2}, false),
+       {"face 0", "file ends inside this element"}},
+      {"nan_binary.ply",
+       binary_triangle(std::numeric_limits<float>::infinity(), 3, {0, 1, 2}),
        {"vertex 1", "coordinate is not finite"}},
-      {"range_binary.ply", binary_triangle(0, 3, {0, 5, 2}), {"face 0", "vertex index 5 is out of range"}},
-      {"negative.ply", binary_triangle(0, 3, {0, -1, 2}), {"face 0", "vertex index -1 is out of range"}},
-      {"trailing_binary.ply", binary_triangle(0, 3, {0, 1, 2}) + "XYZ", {"byte ", "after the last element"}},
+      {"range_binary.ply",
+       binary_triangle(0, 3, {0, 5, 2}),
+       {"face 0", "vertex index 5 is out of range"}},
+      {"negative.ply",
+       binary_triangle(0, 3, {0, -1, 2}),
+       {"face 0", "vertex index -1 is out of range"}},
+      {"trailing_binary.ply",
+       binary_triangle(0, 3, {0, 1, 2}) + "XYZ",
+       {"byte ", "after the last element"}},
       {"short_face.ply", binary_triangle(0, 2, {0, 1}), {"face 0", "has 2 corners"}},
-      {"nan_ascii.ply", a + "0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n", {"line 11", "vertex 1: coordinate is not finite"}},
-      {"word_ascii.ply", a + "0 0 0\n1 abc 0\n0 1 0\n3 0 1 2\n", {"line 11", "vertex 1: property 'y' is not a valid float"}},
-      {"count_ascii.ply", a + "0 0 0\n1 0 0\n0 1 0\n300 0 1 2\n", {"line 13", "face 0", "not a valid uchar"}},
-      {"trailing.ply", a + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 0 1 2\n", {"line 14", "after the last element"}},
+      {"nan_ascii.ply",
+       a + "0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n",
+       {"line 11", "vertex 1: coordinate is not finite"}},
+      {"word_ascii.ply",
+       a + "0 0 0\n1 abc 0\n0 1 0\n3 0 1 2\n",
+       {"line 11", "vertex 1: property 'y' is not a valid float"}},
+      {"count_ascii.ply",
+       a + "0 0 0\n1 0 0\n0 1 0\n300 0 1 2\n",
+       {"line 13", "face 0", "not a valid uchar"}},
+      {"trailing.ply",
+       a + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 0 1 2\n",
+       {"line 14", "after the last element"}},
       {"truncated_ascii.ply", a + "0 0 0\n1 0 0\n0 1 0\n3 0 1", {"face 0", "truncated"}},
   };
 }
@@ -189,7 +224,8 @@ TEST_CASE("an unreadable file gives an IOError naming the file", "[io][bad][file
       read_soup(path);
     } catch (const IOError& e) {
       const std::string m = e.what();
-      ::_exit(m.starts_with(path + ":") && m.find("Permission denied") != std::string::npos ? 0 : 1);
+      ::_exit(m.starts_with(path + ":") && m.find("Permission denied") != std::string::npos ? 0
+                                                                                            : 1);
     } catch (...) {
       ::_exit(2);
     }
@@ -210,16 +246,19 @@ namespace {
 // Valid files of every format, with the features the readers branch on.
 std::vector<std::pair<std::string, std::string>> fuzz_bases(const TempDir& dir) {
   std::vector<std::pair<std::string, std::string>> bases;
-  const std::pair<const char*, MeshFormat> written[] = {
-      {"base.obj", MeshFormat::Obj}, {"base.off", MeshFormat::Off},
-      {"ascii.ply", MeshFormat::PlyAscii}, {"binary.ply", MeshFormat::PlyBinary}};
+  const std::pair<const char*, MeshFormat> written[] = {{"base.obj", MeshFormat::Obj},
+                                                        {"base.off", MeshFormat::Off},
+                                                        {"ascii.ply", MeshFormat::PlyAscii},
+                                                        {"binary.ply", MeshFormat::PlyBinary}};
   for (const auto& [name, format] : written) {
     write_soup(io_test::cube_soup(), dir.file(name), format);
     bases.emplace_back(name, io_test::read_bytes(dir.file(name)));
   }
-  bases.emplace_back("hand.obj", std::string(kTriangleObj) +
-                                     "# c\nvt 0 0\nvn 0 0 1\ng a\nf 1/1/1 2/1/1 3/1/1\nf -3//1 -1//1 -2//1\n");
-  bases.emplace_back("hand.off", "# c\nCOFF 3 1 0\n0 0 0 1 1 1 1\n1 0 0 1 1 1 1\n0 1 0 1 1 1 1\n3 0 1 2 9\n");
+  bases.emplace_back("hand.obj",
+                     std::string(kTriangleObj) +
+                         "# c\nvt 0 0\nvn 0 0 1\ng a\nf 1/1/1 2/1/1 3/1/1\nf -3//1 -1//1 -2//1\n");
+  bases.emplace_back("hand.off",
+                     "# c\nCOFF 3 1 0\n0 0 0 1 1 1 1\n1 0 0 1 1 1 1\n0 1 0 1 1 1 1\n3 0 1 2 9\n");
   bases.emplace_back("hand.ply", binary_triangle(1, 3, {0, 1, 2}));
   return bases;
 }
@@ -230,11 +269,13 @@ constexpr Mutation kMutations[] = {Mutation::FlipBytes, Mutation::Truncate, Muta
 
 std::string mutate(std::string bytes, Mutation kind, std::mt19937_64& rng) {
   auto pick = [&](std::size_t n) { return std::uniform_int_distribution<std::size_t>(0, n)(rng); };
-  const char* const tokens[] = {"-1", "nan", "1e999", "99999999999", "#", "\n", "f ", "v ", "0",
-                                "4294967295", "/", "end_header\n", "element face 7\n", " ", "\r"};
+  const char* const tokens[] = {
+      "-1",         "nan", "1e999",        "99999999999",      "#", "\n", "f ", "v ", "0",
+      "4294967295", "/",   "end_header\n", "element face 7\n", " ", "\r"};
   switch (kind) {
     case Mutation::FlipBytes:
-      for (std::size_t k = 1 + pick(3); k > 0; --k) bytes[pick(bytes.size() - 1)] = static_cast<char>(rng());
+      for (std::size_t k = 1 + pick(3); k > 0; --k)
+        bytes[pick(bytes.size() - 1)] = static_cast<char>(rng());
       break;
     case Mutation::Truncate: bytes.resize(pick(bytes.size() - 1)); break;
     case Mutation::InsertGarbage: {
@@ -253,8 +294,10 @@ std::string mutate(std::string bytes, Mutation kind, std::mt19937_64& rng) {
       const std::size_t start = begin == std::string::npos ? 0 : begin + 1;
       const std::size_t end = std::min(bytes.find('\n', start), bytes.size() - 1) + 1;
       const std::string line = bytes.substr(start, end - start);
-      if (kind == Mutation::DuplicateLine) bytes.insert(start, line);
-      else bytes.erase(start, end - start);
+      if (kind == Mutation::DuplicateLine)
+        bytes.insert(start, line);
+      else
+        bytes.erase(start, end - start);
       break;
     }
   }
@@ -274,7 +317,8 @@ TEST_CASE("fuzz: mutated files read or throw IOError, quickly, never anything el
     const std::string path = dir.file("fuzz_" + name);
     for (const Mutation kind : kMutations) {
       for (int round = 0; round < kRounds; ++round) {
-        INFO("seed " << seed << ", base " << name << ", mutation " << int(kind) << ", round " << round);
+        INFO("seed " << seed << ", base " << name << ", mutation " << int(kind) << ", round "
+                     << round);
         std::filesystem::remove(path);  // a new file: truncating one makes ext4 flush on close
         io_test::write_bytes(path, mutate(base, kind, rng));
         const auto start = std::chrono::steady_clock::now();
@@ -291,7 +335,9 @@ TEST_CASE("fuzz: mutated files read or throw IOError, quickly, never anything el
         } catch (const std::exception& e) {
           FAIL("not an IOError: " << e.what());
         }
-        slowest = std::max(slowest, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        slowest = std::max(
+            slowest,
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
       }
     }
   }

@@ -2,12 +2,12 @@
 // the capacity they reserve is never less than asked for, and rounds malloc's mapping up
 // to whole 2 MB pages only from 1 MB up; the arrays hold what was put in them.
 
-#include <catch2/catch.hpp>
-
 #include <cstddef>
 #include <cstdint>
 #include <stdexcept>
 #include <vector>
+
+#include <catch2/catch.hpp>
 
 #include "mesh/big_array.h"
 #include "mesh/handles.h"
@@ -21,8 +21,8 @@ constexpr std::size_t kMallocOverhead = 32;  // what big_array.cpp leaves for ma
 
 TEST_CASE("huge capacities are never smaller than asked and end on a 2 MB page",
           "[io][big_array]") {
-  for (const std::size_t bytes : {std::size_t(0), std::size_t(1), std::size_t(4096),
-                                  kHugePage / 2 - 1}) {
+  for (const std::size_t bytes :
+       {std::size_t(0), std::size_t(1), std::size_t(4096), kHugePage / 2 - 1}) {
     CAPTURE(bytes);
     CHECK(detail::huge_capacity_bytes(bytes) == bytes);
     CHECK(detail::huge_mapping_bytes(bytes) == bytes);

@@ -36,7 +36,8 @@ PolygonSoup random_grid(int n, std::uint64_t seed) {
 }
 
 bool same_bits(const std::vector<glm::dvec3>& a, const std::vector<glm::dvec3>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(glm::dvec3)) == 0;
+  return a.size() == b.size() &&
+         std::memcmp(a.data(), b.data(), a.size() * sizeof(glm::dvec3)) == 0;
 }
 
 void check_same(const PolygonSoup& back, const PolygonSoup& soup) {
@@ -87,15 +88,17 @@ TEST_CASE("the fast paths read what the exact readers read", "[io][fast]") {
       {"plain", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"},
       {"relative, weights, CRLF, no final newline",
        "v 0 0 0 1\r\nv 1 0 0\r\n\r\nv 0 1 0 1 0.5 0.5\r\nf -3 -2 -1\r\nf 3 2 1"},
-      {"comments, groups, texture lines", "# c\nmtllib a.mtl\no x\ng y\nusemtl m\ns off\n"
-                                          "v 1e-300 -0.0 5e-324\nv 1 0 0\nv 0 1 0\nvt 0 1\n"
-                                          "vn 0 0 1\n  f\t1 2 3  \n"},
+      {"comments, groups, texture lines",
+       "# c\nmtllib a.mtl\no x\ng y\nusemtl m\ns off\n"
+       "v 1e-300 -0.0 5e-324\nv 1 0 0\nv 0 1 0\nvt 0 1\n"
+       "vn 0 0 1\n  f\t1 2 3  \n"},
       {"forward reference", "f 1 2 3\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"},
   };
   const Case off_cases[] = {
       {"plain", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"},
-      {"colours, blank lines, CRLF", "COFF\r\n3 1 0\r\n\r\n0 0 0 1 0 0\r\n1 0 0 0 1 0\r\n"
-                                     "0 1 0 0 0 1\r\n3 0 1 2 0.5 0.5 0.5\r\n\r\n"},
+      {"colours, blank lines, CRLF",
+       "COFF\r\n3 1 0\r\n\r\n0 0 0 1 0 0\r\n1 0 0 0 1 0\r\n"
+       "0 1 0 0 0 1\r\n3 0 1 2 0.5 0.5 0.5\r\n\r\n"},
       {"no final newline, tabs", "OFF 3 1 0\n0\t0 0\n1 0 0\n0 1 0\n3\t0 1 2"},
   };
   for (const Case& c : obj_cases) {
@@ -145,9 +148,10 @@ TEST_CASE("the fast paths give up on what they do not expect", "[io][fast]") {
     CHECK_FALSE(detail::fast_read_obj(text, soup));
     CHECK(soup == PolygonSoup{});
   }
-  const char* off_bodies[] = {"0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n", "0 0 0\n1 0 0\n0 1 0\n2 0 1\n",
-                              "0 0 0\n1 0 0 # c\n0 1 0\n3 0 1 2\n", "0 0 0\n1 0 0\n0 1\n3 0 1 2\n",
-                              "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 0 1 2\n", "0 0 0\n1 0 1e999\n"};
+  const char* off_bodies[] = {
+      "0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n",          "0 0 0\n1 0 0\n0 1 0\n2 0 1\n",
+      "0 0 0\n1 0 0 # c\n0 1 0\n3 0 1 2\n",      "0 0 0\n1 0 0\n0 1\n3 0 1 2\n",
+      "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 0 1 2\n", "0 0 0\n1 0 1e999\n"};
   for (const char* body : off_bodies) {
     INFO(body);
     PolygonSoup soup;

@@ -54,7 +54,8 @@ std::vector<glm::dvec3> awkward_positions(std::uint64_t seed) {
 }
 
 bool same_bits(const std::vector<glm::dvec3>& a, const std::vector<glm::dvec3>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(glm::dvec3)) == 0;
+  return a.size() == b.size() &&
+         std::memcmp(a.data(), b.data(), a.size() * sizeof(glm::dvec3)) == 0;
 }
 
 }  // namespace
@@ -75,10 +76,11 @@ TEST_CASE("round trip soup -> file -> soup is exact in every format", "[io][roun
     MeshFormat format;
     const char* header;  // how the file must start
   };
-  const Case cases[] = {{"mesh.obj", MeshFormat::Obj, "#"},
-                        {"mesh.off", MeshFormat::Off, "OFF\n"},
-                        {"ascii.ply", MeshFormat::PlyAscii, "ply\nformat ascii 1.0\n"},
-                        {"binary.ply", MeshFormat::PlyBinary, "ply\nformat binary_little_endian 1.0\n"}};
+  const Case cases[] = {
+      {"mesh.obj", MeshFormat::Obj, "#"},
+      {"mesh.off", MeshFormat::Off, "OFF\n"},
+      {"ascii.ply", MeshFormat::PlyAscii, "ply\nformat ascii 1.0\n"},
+      {"binary.ply", MeshFormat::PlyBinary, "ply\nformat binary_little_endian 1.0\n"}};
   for (const Case& c : cases) {
     SECTION(c.name) {
       const std::string path = dir.file(c.name);
@@ -115,7 +117,7 @@ TEST_CASE("OBJ: v/vt/vn corners, negative indices, comments and groups", "[io][o
                        "o square\n"
                        "v 0 0 0\n"
                        "v 1.5 0 0\n"
-                       "v 1.5 1 0 1.0\n"  // with a w
+                       "v 1.5 1 0 1.0\n"        // with a w
                        "v 0 1 0 0.5 0.5 0.5\n"  // with a colour
                        "vt 0 0\nvt 1 0\nvt 1 1\n"
                        "vn 0 0 1\n"
@@ -132,16 +134,22 @@ TEST_CASE("OBJ: v/vt/vn corners, negative indices, comments and groups", "[io][o
   CHECK(soup.positions[1] == glm::dvec3(1.5, 0, 0));
   CHECK(soup.positions[3] == glm::dvec3(0, 1, 0));
   REQUIRE(soup.n_faces() == 4);
-  CHECK(std::vector<Index>(soup.face(0).begin(), soup.face(0).end()) == std::vector<Index>{0, 1, 2});
-  CHECK(std::vector<Index>(soup.face(1).begin(), soup.face(1).end()) == std::vector<Index>{0, 2, 3});
-  CHECK(std::vector<Index>(soup.face(2).begin(), soup.face(2).end()) == std::vector<Index>{0, 2, 3, 1});
-  CHECK(std::vector<Index>(soup.face(3).begin(), soup.face(3).end()) == std::vector<Index>{4, 0, 1, 2, 3});
+  CHECK(std::vector<Index>(soup.face(0).begin(), soup.face(0).end()) ==
+        std::vector<Index>{0, 1, 2});
+  CHECK(std::vector<Index>(soup.face(1).begin(), soup.face(1).end()) ==
+        std::vector<Index>{0, 2, 3});
+  CHECK(std::vector<Index>(soup.face(2).begin(), soup.face(2).end()) ==
+        std::vector<Index>{0, 2, 3, 1});
+  CHECK(std::vector<Index>(soup.face(3).begin(), soup.face(3).end()) ==
+        std::vector<Index>{4, 0, 1, 2, 3});
 }
 
 TEST_CASE("OBJ: a face may name vertices defined after it; a BOM is skipped", "[io][obj]") {
   TempDir dir;
   const std::string path = dir.file("forward.obj");
-  io_test::write_bytes(path, "\xEF\xBB\xBF" "f 1 2 3\nv 0 0 0\nv 1 0 0\nv 0 1 0");  // no final newline
+  io_test::write_bytes(path,
+                       "\xEF\xBB\xBF"
+                       "f 1 2 3\nv 0 0 0\nv 1 0 0\nv 0 1 0");  // no final newline
   const PolygonSoup soup = read_soup(path);
   CHECK(soup.positions.size() == 3);
   CHECK(soup.n_faces() == 1);
@@ -212,10 +220,11 @@ TEST_CASE("PLY ASCII: extra properties, other elements, int list counts", "[io][
 TEST_CASE("PLY ASCII: the face element may come before the vertex element", "[io][ply]") {
   TempDir dir;
   const std::string path = dir.file("faces_first.ply");
-  io_test::write_bytes(path,
-                       "ply\nformat ascii 1.0\nelement face 1\nproperty list uchar uint vertex_indices\n"
-                       "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
-                       "end_header\n3 2 1 0\n0 0 0\n1 0 0\n0 1 0\n");
+  io_test::write_bytes(
+      path,
+      "ply\nformat ascii 1.0\nelement face 1\nproperty list uchar uint vertex_indices\n"
+      "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+      "end_header\n3 2 1 0\n0 0 0\n1 0 0\n0 1 0\n");
   const PolygonSoup soup = read_soup(path);
   CHECK(soup.positions.size() == 3);
   REQUIRE(soup.n_faces() == 1);
@@ -225,20 +234,29 @@ TEST_CASE("PLY ASCII: the face element may come before the vertex element", "[io
 TEST_CASE("PLY binary: float coordinates, colours, skipped lists and elements", "[io][ply]") {
   TempDir dir;
   const std::string path = dir.file("float.ply");
-  Bytes b("ply\nformat binary_little_endian 1.0\ncomment float coordinates\n"
-          "element vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
-          "property uchar red\nproperty uchar green\nproperty uchar blue\n"
-          "property list uchar float uv\n"
-          "element face 2\nproperty list int int vertex_index\nproperty uchar flags\n"
-          "element edge 1\nproperty int vertex1\nproperty short vertex2\nend_header\n");
+  Bytes b(
+      "ply\nformat binary_little_endian 1.0\ncomment float coordinates\n"
+      "element vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+      "property uchar red\nproperty uchar green\nproperty uchar blue\n"
+      "property list uchar float uv\n"
+      "element face 2\nproperty list int int vertex_index\nproperty uchar flags\n"
+      "element edge 1\nproperty int vertex1\nproperty short vertex2\nend_header\n");
   const float xyz[4][3] = {{0.1f, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, -2.5f}};
   for (int v = 0; v < 4; ++v) {
     b.put(xyz[v][0]).put(xyz[v][1]).put(xyz[v][2]);
     b.put<std::uint8_t>(10).put<std::uint8_t>(20).put<std::uint8_t>(30);
     b.put<std::uint8_t>(2).put(0.5f).put(0.25f);
   }
-  b.put<std::int32_t>(3).put<std::int32_t>(0).put<std::int32_t>(1).put<std::int32_t>(2).put<std::uint8_t>(1);
-  b.put<std::int32_t>(3).put<std::int32_t>(0).put<std::int32_t>(2).put<std::int32_t>(3).put<std::uint8_t>(0);
+  b.put<std::int32_t>(3)
+      .put<std::int32_t>(0)
+      .put<std::int32_t>(1)
+      .put<std::int32_t>(2)
+      .put<std::uint8_t>(1);
+  b.put<std::int32_t>(3)
+      .put<std::int32_t>(0)
+      .put<std::int32_t>(2)
+      .put<std::int32_t>(3)
+      .put<std::uint8_t>(0);
   b.put<std::int32_t>(0).put<std::int16_t>(1);
   io_test::write_bytes(path, b.str());
   const PolygonSoup soup = read_soup(path);
@@ -252,10 +270,11 @@ TEST_CASE("PLY binary: float coordinates, colours, skipped lists and elements", 
 TEST_CASE("PLY binary big-endian: double coordinates, uint indices", "[io][ply]") {
   TempDir dir;
   const std::string path = dir.file("big.ply");
-  Bytes b("ply\nformat binary_big_endian 1.0\nelement vertex 3\nproperty double x\n"
-          "property double y\nproperty double z\nelement face 1\n"
-          "property list uchar uint vertex_indices\nend_header\n",
-          /*is_big_endian=*/true);
+  Bytes b(
+      "ply\nformat binary_big_endian 1.0\nelement vertex 3\nproperty double x\n"
+      "property double y\nproperty double z\nelement face 1\n"
+      "property list uchar uint vertex_indices\nend_header\n",
+      /*is_big_endian=*/true);
   b.put(0.1).put(0.2).put(0.3).put(1.0).put(0.0).put(0.0).put(0.0).put(1.0).put(1e-300);
   b.put<std::uint8_t>(3).put<std::uint32_t>(0).put<std::uint32_t>(1).put<std::uint32_t>(2);
   io_test::write_bytes(path, b.str());
@@ -283,7 +302,8 @@ TEST_CASE("read_mesh builds the file's mesh, write_mesh writes it back", "[io][m
   CHECK(read_soup(copy) == to_soup(built.mesh));
 }
 
-TEST_CASE("read_mesh names the file, the first problem's face and the problem count", "[io][mesh]") {
+TEST_CASE("read_mesh names the file, the first problem's face and the problem count",
+          "[io][mesh]") {
   TempDir dir;
   const std::string path = dir.file("fan.obj");
   // Three triangles on the edge (1, 2), plus a face repeating a vertex: 2+ problems.
@@ -319,7 +339,8 @@ TEST_CASE("write_soup refuses a soup whose file would not read back", "[io][writ
   }
   SECTION("a directory that does not exist") {
     const std::string path = dir.file("no/such/dir/mesh.obj");
-    CHECK_THROWS_WITH(write_soup(soup, path), Catch::StartsWith(path + ": cannot open file for writing"));
+    CHECK_THROWS_WITH(write_soup(soup, path),
+                      Catch::StartsWith(path + ": cannot open file for writing"));
   }
   CHECK_FALSE(std::filesystem::exists(dir.file("bad.obj")));
 }

@@ -2,8 +2,6 @@
 // Helpers for the io tests: a per-test temporary directory, raw file access, a byte
 // builder for binary PLY samples, and the shared sample soups.
 
-#include <catch2/catch.hpp>
-
 #include <algorithm>
 #include <bit>
 #include <chrono>
@@ -15,6 +13,8 @@
 #include <sstream>
 #include <string>
 #include <unistd.h>
+
+#include <catch2/catch.hpp>
 
 #include "mesh/io.h"
 
@@ -71,7 +71,8 @@ class Bytes {
   Bytes& put(T value) {
     char raw[sizeof(T)];
     std::memcpy(raw, &value, sizeof(T));
-    if (is_big_endian_ != (std::endian::native == std::endian::big)) std::reverse(raw, raw + sizeof(T));
+    if (is_big_endian_ != (std::endian::native == std::endian::big))
+      std::reverse(raw, raw + sizeof(T));
     bytes_.append(raw, sizeof(T));
     return *this;
   }

@@ -85,7 +85,9 @@ TEST_CASE("write_mesh writes the bytes of write_soup(to_soup(mesh))", "[io][writ
       check_same_bytes_as_soup_path(m.mesh);
     }
   }
-  SECTION("a 300-gon (PLY face counts wider than a byte)") { check_same_bytes_as_soup_path(polygon(300)); }
+  SECTION("a 300-gon (PLY face counts wider than a byte)") {
+    check_same_bytes_as_soup_path(polygon(300));
+  }
   SECTION("an erased component between two live ones: vertices renumbered") {
     // Parts in order: a quad grid, an icosphere, a triangle grid; the icosphere is erased.
     const PolygonSoup first = to_soup(grid(3, 2, false));
@@ -126,11 +128,13 @@ TEST_CASE("write_mesh refuses a mesh it cannot write before creating the file", 
   SECTION("a face of two corners") {
     const Halfedge h = mesh.face(0).halfedge();
     h.next().set_next(h);
-    CHECK_THROWS_WITH(write_mesh(mesh, path), "write_mesh: face 0 has 2 corners (at least 3 needed)");
+    CHECK_THROWS_WITH(write_mesh(mesh, path),
+                      "write_mesh: face 0 has 2 corners (at least 3 needed)");
   }
   SECTION("a non-finite position") {
     mesh.vertex(5).set_position({0, std::numeric_limits<double>::infinity(), 0});
-    CHECK_THROWS_WITH(write_mesh(mesh, path), Catch::Contains("write_mesh: vertex 5 has a non-finite"));
+    CHECK_THROWS_WITH(write_mesh(mesh, path),
+                      Catch::Contains("write_mesh: vertex 5 has a non-finite"));
   }
   CHECK_FALSE(std::filesystem::exists(path));
 }

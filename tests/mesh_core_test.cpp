@@ -106,7 +106,8 @@ TEST_CASE("a deep copy is independent", "[mesh][core]") {
 TEST_CASE("checked builds reject bad handles naming the call", "[mesh][checked]") {
   Mesh m = lone_triangle();
   Mesh other = lone_triangle();
-  CHECK_THROWS_WITH(Halfedge(&m, 40).next(), Catch::Contains("Halfedge::next: h40 is out of range"));
+  CHECK_THROWS_WITH(Halfedge(&m, 40).next(),
+                    Catch::Contains("Halfedge::next: h40 is out of range"));
   CHECK_THROWS_WITH(Halfedge().twin(), Catch::Contains("Halfedge::twin: called on a null"));
   CHECK_THROWS_WITH(m.halfedge(0).set_next(other.halfedge(1)),
                     Catch::Contains("belongs to another mesh"));

@@ -121,7 +121,8 @@ TEST_CASE("a null or foreign handle returned by an operation stops Ops", "[ops][
         FAIL("no stop");
       } catch (const OpsStopped& stopped) {
         CHECK(stopped.reason() == OpsStopped::Reason::BadResult);
-        CHECK_THAT(stopped.what(), Catch::Contains("returned a null handle or a handle of another mesh"));
+        CHECK_THAT(stopped.what(),
+                   Catch::Contains("returned a null handle or a handle of another mesh"));
       }
     }
   }

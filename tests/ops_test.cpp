@@ -3,6 +3,8 @@
 // cancellation and the operation budget. For algorithms: direct writes (moves) become
 // their own step, checked mode validates steps, collapse places the survivor, every call
 // can be cancelled, and the algorithm's track is not the local operations' track.
+#include "assignment/ops.h"
+
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -11,7 +13,6 @@
 
 #include <catch2/catch.hpp>
 
-#include "assignment/ops.h"
 #include "mesh/primitives.h"
 #include "mesh/validate.h"
 

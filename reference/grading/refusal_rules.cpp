@@ -2,9 +2,9 @@
 // feedback. Hidden like the reference: the conditions are the solution's. Each check
 // mirrors a numbered rule of src/assignment/local_ops.h; refusal_rules_test checks that
 // this names a rule exactly when the reference refuses.
-#include <vector>
-
 #include "grader/refusal_rules.h"
+
+#include <vector>
 
 namespace dgp::grader {
 namespace {

@@ -8,8 +8,8 @@ namespace {
 bool is_flip_refused(Halfedge h) {
   const Halfedge t = h.twin();
   const Vertex c = h.next().tip(), d = t.next().tip();
-  if (c == d) return true;                                  // (2)
-  if (detail::are_neighbors(c, d)) return true;             // (3)
+  if (c == d) return true;                       // (2)
+  if (detail::are_neighbors(c, d)) return true;  // (3)
   // (4): h's face trades corner b for d, t's face trades a for c.
   return detail::face_has_corner(h, d) || detail::face_has_corner(t, c);
 }

@@ -37,9 +37,9 @@ Targets loop_targets(Mesh& mesh, const LoopOptions& options) {
     const Halfedge h = e.halfedge(), t = h.twin();
     const glm::dvec3 ends = h.vertex().position() + t.vertex().position();
     targets.edge[e.index()] =
-        e.is_boundary() ? 0.5 * ends
-                        : 0.375 * ends + 0.125 * (h.next().tip().position() +
-                                                  t.next().tip().position());
+        e.is_boundary()
+            ? 0.5 * ends
+            : 0.375 * ends + 0.125 * (h.next().tip().position() + t.next().tip().position());
   }
   for (Vertex v : mesh.vertices()) {
     glm::dvec3& target = targets.vertex[v.index()];

@@ -185,8 +185,12 @@ auto Ops::call(Element element, std::string_view why) {
   return run<Result>(function_name<member>, element, why, track_->*member);
 }
 
-std::optional<Edge> Ops::flip(Edge e, std::string_view why) { return call<&Track::flip_edge>(e, why); }
-std::optional<Vertex> Ops::split(Edge e, std::string_view why) { return call<&Track::split_edge>(e, why); }
+std::optional<Edge> Ops::flip(Edge e, std::string_view why) {
+  return call<&Track::flip_edge>(e, why);
+}
+std::optional<Vertex> Ops::split(Edge e, std::string_view why) {
+  return call<&Track::split_edge>(e, why);
+}
 std::optional<Vertex> Ops::collapse(Edge e, std::string_view why) {
   return call<&Track::collapse_edge>(e, why);
 }
@@ -222,10 +226,9 @@ void Ops::apply_if_named(std::string_view function, ElementRef target, std::stri
     using Element = typename OperationElement<Type>::type;
     if (function != function_name<member>) return;
     if (target.kind != Element::kind)
-      throw InvalidInput(std::string(function) + " takes " +
-                         (Element::kind == ElementKind::Edge ? "an " : "a ") +
-                         kind_name(Element::kind) + ", not " +
-                         element_name(target.kind, target.index));
+      throw InvalidInput(
+          std::string(function) + " takes " + (Element::kind == ElementKind::Edge ? "an " : "a ") +
+          kind_name(Element::kind) + ", not " + element_name(target.kind, target.index));
     if (const auto returned = call<member>(Element(&mesh_, target.index), why))
       result = ElementRef{returned->kind, returned->index()};
   }
@@ -248,8 +251,8 @@ std::optional<Result> Ops::run(const char* name, Element element, std::string_vi
   // Strings are built only where they are used (a journal step, a message): an operation
   // itself costs a few hundred nanoseconds, and every allocation shows next to it.
   // Unchecked with no journal, the name shows only in a cancellation or budget message.
-  const bool named = options_.checked || options_.journal || options_.cancel ||
-                     operations_ >= options_.budget;
+  const bool named =
+      options_.checked || options_.journal || options_.cancel || operations_ >= options_.budget;
   const std::string target = named ? name_of(mesh_, element) : std::string();
   before_operation(name, target);
   auto label = [&] {
@@ -275,8 +278,8 @@ std::optional<Result> Ops::run(const char* name, Element element, std::string_vi
     if (!options_.checked) return result;
     const auto changed = recorder_->changed();
     if (!changed.empty()) {
-      const std::string message = "op #" + std::to_string(operations_) + " " + name + "(" +
-                                  target + ") refused but changed " +
+      const std::string message = "op #" + std::to_string(operations_) + " " + name + "(" + target +
+                                  ") refused but changed " +
                                   element_name(changed[0].kind, changed[0].index);
       fail(label() + " refused", message);
       throw OpsStopped(OpsStopped::Reason::InvariantBroken, message, changed);
@@ -303,9 +306,9 @@ std::optional<Result> Ops::run(const char* name, Element element, std::string_vi
 void Ops::before_operation(const char* name, const std::string& target) {
   close_direct_writes();  // their own step, even when this operation is stopped
   if (options_.cancel && options_.cancel->load())
-    throw OpsStopped(OpsStopped::Reason::Cancelled,
-                     "cancelled before op #" + std::to_string(operations_ + 1) + " " + name +
-                         "(" + target + ")");
+    throw OpsStopped(OpsStopped::Reason::Cancelled, "cancelled before op #" +
+                                                        std::to_string(operations_ + 1) + " " +
+                                                        name + "(" + target + ")");
   if (operations_ + moves_ >= options_.budget)
     throw OpsStopped(OpsStopped::Reason::BudgetExhausted,
                      "operation budget of " + std::to_string(options_.budget) +
@@ -322,10 +325,9 @@ void Ops::after_operation(const std::string& call, const std::string& label,
     const ValidationReport report = validate_local(mesh_, recorder_->region());
     if (!report.ok()) {
       const Violation& first = report.violations.front();
-      const std::string message = "op #" + std::to_string(operations_) + " " + call +
-                                  " broke " + invariant_name(first.invariant) + " at " +
-                                  element_name(first.kind, first.index) + ": " +
-                                  first.explanation;
+      const std::string message = "op #" + std::to_string(operations_) + " " + call + " broke " +
+                                  invariant_name(first.invariant) + " at " +
+                                  element_name(first.kind, first.index) + ": " + first.explanation;
       std::vector<ElementRef> culprits;
       for (const Violation& v : report.violations) culprits.push_back({v.kind, v.index});
       fail(label, message);
@@ -435,8 +437,7 @@ void Ops::close_step(std::string label, std::vector<ElementRef> focus) {
       const std::string message = "step \"" + label + "\" (direct writes after op #" +
                                   std::to_string(operations_) + ") broke " +
                                   invariant_name(first.invariant) + " at " +
-                                  element_name(first.kind, first.index) + ": " +
-                                  first.explanation;
+                                  element_name(first.kind, first.index) + ": " + first.explanation;
       std::vector<ElementRef> culprits;
       for (const Violation& v : report.violations) culprits.push_back({v.kind, v.index});
       if (options_.journal)
@@ -468,7 +469,8 @@ void Ops::phase(std::string label) {
 void Ops::iteration(int i) {
   close_direct_writes();
   if (cancelled())
-    throw OpsStopped(OpsStopped::Reason::Cancelled, "cancelled before iteration " + std::to_string(i));
+    throw OpsStopped(OpsStopped::Reason::Cancelled,
+                     "cancelled before iteration " + std::to_string(i));
   if (options_.journal)
     options_.journal->commit("iteration " + std::to_string(i), StepKind::Iteration);
 }

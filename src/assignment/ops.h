@@ -41,8 +41,8 @@ struct OpsOptions {
   // The local operations' track (flip, split, ...), nullptr: default_track(). Not the
   // algorithm's: whoever runs an algorithm picks its function from its own Track.
   const Track* track = nullptr;
-  Journal* journal = nullptr;  // records one step per operation, phase and iteration
-  bool checked = false;        // validate_local after every operation and every step
+  Journal* journal = nullptr;                 // records one step per operation, phase and iteration
+  bool checked = false;                       // validate_local after every operation and every step
   const std::atomic<bool>* cancel = nullptr;  // set from another thread to stop
   // Units of work allowed: each local operation (refusals included) and each move() counts
   // one, so a smoothing loop is bounded like a remeshing loop. step(), phase() and

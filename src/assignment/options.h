@@ -24,9 +24,9 @@
 #define DGP_ENUM_VALUE_(name) name,
 #define DGP_ENUM_NAME_(name) #name,
 // An enum class whose value names are known at run time (enum_names(Name{})).
-#define DGP_ENUM(Name, LIST)                                                    \
-  enum class Name { LIST(DGP_ENUM_VALUE_) };                                    \
-  inline constexpr std::string_view Name##_names_[] = {LIST(DGP_ENUM_NAME_)};   \
+#define DGP_ENUM(Name, LIST)                                                  \
+  enum class Name { LIST(DGP_ENUM_VALUE_) };                                  \
+  inline constexpr std::string_view Name##_names_[] = {LIST(DGP_ENUM_NAME_)}; \
   constexpr std::span<const std::string_view> enum_names(Name) { return Name##_names_; }
 
 #define DGP_OPTION_FIELD_(type, name, fallback, low, high, help) type name = fallback;
@@ -34,14 +34,14 @@
   visit(::dgp::option_spec<type>(#name, low, high, help), self.name);
 // A plain struct of the listed fields with their defaults, and for_each_option(), which
 // hands each field's OptionSpec and a reference to it to a visitor, in list order.
-#define DGP_OPTIONS(Name, LIST)                                          \
-  struct Name {                                                          \
-    LIST(DGP_OPTION_FIELD_)                                              \
-    template <class Self, class Visit>                                   \
-    static void for_each_option(Self& self, Visit&& visit) {             \
-      LIST(DGP_OPTION_VISIT_)                                            \
-    }                                                                    \
-    bool operator==(const Name&) const = default;                        \
+#define DGP_OPTIONS(Name, LIST)                              \
+  struct Name {                                              \
+    LIST(DGP_OPTION_FIELD_)                                  \
+    template <class Self, class Visit>                       \
+    static void for_each_option(Self& self, Visit&& visit) { \
+      LIST(DGP_OPTION_VISIT_)                                \
+    }                                                        \
+    bool operator==(const Name&) const = default;            \
   };
 
 namespace dgp {

@@ -24,20 +24,18 @@ namespace dgp {
 
 class Ops;
 
-#define DGP_LINEAR_SUBDIVISION_OPTIONS(X) \
-  X(int, levels, 1, 1, 6, "how many times to subdivide")
+#define DGP_LINEAR_SUBDIVISION_OPTIONS(X) X(int, levels, 1, 1, 6, "how many times to subdivide")
 DGP_OPTIONS(LinearSubdivisionOptions, DGP_LINEAR_SUBDIVISION_OPTIONS)
 
-#define DGP_CATMULL_CLARK_OPTIONS(X) \
-  X(int, levels, 1, 1, 6, "how many times to subdivide")
+#define DGP_CATMULL_CLARK_OPTIONS(X) X(int, levels, 1, 1, 6, "how many times to subdivide")
 DGP_OPTIONS(CatmullClarkOptions, DGP_CATMULL_CLARK_OPTIONS)
 
 // Warren's weights (u = 3/16 for n = 3, 3/(8n) otherwise) or Loop's original beta.
 #define DGP_LOOP_WEIGHTS(X) X(warren) X(loop)
 DGP_ENUM(LoopWeights, DGP_LOOP_WEIGHTS)
 
-#define DGP_LOOP_OPTIONS(X)                                                         \
-  X(int, levels, 1, 1, 6, "how many times to subdivide")                            \
+#define DGP_LOOP_OPTIONS(X)                                                            \
+  X(int, levels, 1, 1, 6, "how many times to subdivide")                               \
   X(LoopWeights, weights, LoopWeights::warren, 0, 0, "vertex weights: warren or loop") \
   X(bool, fixed_boundary, false, 0, 0, "keep boundary vertices where they are")
 DGP_OPTIONS(LoopOptions, DGP_LOOP_OPTIONS)

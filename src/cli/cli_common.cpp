@@ -4,8 +4,8 @@
 #include <iostream>
 #include <new>
 #include <system_error>
-#include <utility>
 #include <unistd.h>
+#include <utility>
 
 #include "mesh/io.h"
 #include "mesh/text.h"

@@ -75,7 +75,8 @@ Index target_index(const ApplyArgs& args, const FunctionInfo& info, const Mesh& 
 
 // Runs the track's function through Ops (unchecked: --checked is judged here, on the whole
 // mesh); the returned element's name, or nullopt for a refusal.
-std::optional<std::string> run_op(const Track& track, const FunctionInfo& info, Mesh& mesh, Index i) {
+std::optional<std::string> run_op(const Track& track, const FunctionInfo& info, Mesh& mesh,
+                                  Index i) {
   Ops ops(mesh, {.track = &track});
   const ElementKind kind = info.element == "face" ? ElementKind::Face : ElementKind::Edge;
   const std::optional<ElementRef> result = ops.apply(info.name, {kind, i});
@@ -103,7 +104,6 @@ std::string refusal_reason(std::string_view op, const Mesh& mesh, Index i) {
   }
   return "";
 }
-
 
 bool has_isolated_vertex(const Mesh& mesh) {
   for (Vertex v : mesh.vertices()) {
@@ -133,8 +133,9 @@ int run_apply(const ApplyArgs& args) {
   const Track& track = args.track.empty() ? default_track() : track_named(args.track);
   Mesh mesh = load_mesh(args.file);
   const Index i = target_index(args, info, mesh);
-  const std::string call = std::string(short_name(info)) + " " +
-                           element_name(info.element == "face" ? ElementKind::Face : ElementKind::Edge, i);
+  const std::string call =
+      std::string(short_name(info)) + " " +
+      element_name(info.element == "face" ? ElementKind::Face : ElementKind::Edge, i);
   const bool isolated = has_isolated_vertex(mesh);
   const std::optional<Mesh> before = args.checked ? std::optional<Mesh>(mesh) : std::nullopt;
   std::optional<std::string> result;
@@ -144,8 +145,8 @@ int run_apply(const ApplyArgs& args) {
     print_error(error.what());
     return kInvalid;
   } catch (const std::exception& error) {
-    print_error(args.file + ": " + std::string(info.name) + " threw: " + error.what() + "; " + args.out +
-                " was not written");
+    print_error(args.file + ": " + std::string(info.name) + " threw: " + error.what() + "; " +
+                args.out + " was not written");
     return kInvalid;
   }
   if (!result) {
@@ -165,8 +166,8 @@ int run_apply(const ApplyArgs& args) {
   ValidateOptions options;
   options.allow_isolated_vertices = isolated;
   if (const ValidationReport report = validate(mesh, options); !report.ok()) {
-    return report_broken(
-        args, std::string(info.name) + "(" + call.substr(call.find(' ') + 1) + ")", report);
+    return report_broken(args, std::string(info.name) + "(" + call.substr(call.find(' ') + 1) + ")",
+                         report);
   }
   write_result(args, mesh);
   std::cout << call << ": returned " << *result << " (" << count_summary(mesh) << ") -> "

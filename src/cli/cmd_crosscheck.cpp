@@ -35,11 +35,10 @@ bool is_triangle_mesh(const Mesh& mesh) {
 }
 
 void print_local_ops(const std::string& file, const CrosscheckReport& r, std::uint64_t seed) {
-  std::cout << file << ": local ops " << (r.passed ? "agree" : "DISAGREE") << ": "
-            << r.operations << " operations compared (" << r.flips << " flips, " << r.splits
-            << " splits, " << r.collapses << " collapses applied; " << r.refusals_agreed
-            << " refusals agreed; " << r.excluded
-            << " excluded by collapse rule 5 [ours]), seed " << seed << '\n';
+  std::cout << file << ": local ops " << (r.passed ? "agree" : "DISAGREE") << ": " << r.operations
+            << " operations compared (" << r.flips << " flips, " << r.splits << " splits, "
+            << r.collapses << " collapses applied; " << r.refusals_agreed << " refusals agreed; "
+            << r.excluded << " excluded by collapse rule 5 [ours]), seed " << seed << '\n';
   if (!r.passed) std::cout << file << ": first disagreement: " << r.first_disagreement << '\n';
 }
 
@@ -56,7 +55,8 @@ int check_file(const std::string& file, const LocalOpsOptions& options) {
   if (!is_triangle_mesh(mesh)) {
     triangles = triangulated_copy(mesh);
     if (!triangles) {
-      print_error(file + ": has polygons the reference's triangulate_face refuses; local ops not checked");
+      print_error(file +
+                  ": has polygons the reference's triangulate_face refuses; local ops not checked");
       return kBadInput;
     }
     std::cout << file << ": not a triangle mesh; local ops run on a triangulated copy ("
@@ -93,7 +93,8 @@ int check_scheme(const std::string& file, const Mesh& mesh, SubdivisionScheme sc
   const SubdivisionCheckReport r = crosscheck_subdivision(mesh, options);
   const bool is_loop = scheme == SubdivisionScheme::loop;
   std::cout << file << ": "
-            << (is_loop ? "Loop (weights=" + args.weights + ") vs LoopT" : "Catmull-Clark vs CatmullClarkT")
+            << (is_loop ? "Loop (weights=" + args.weights + ") vs LoopT"
+                        : "Catmull-Clark vs CatmullClarkT")
             << ", " << levels << (levels == 1 ? " level: " : " levels: ")
             << (r.passed ? "agree" : "DISAGREE") << " (" << r.vertices << " vertices, " << r.edges
             << " edges, " << r.faces << " faces; " << r.compared << " positions compared, max "
@@ -129,8 +130,9 @@ int run_subdivision(const SubdivisionArgs& args) {
 
 CLI::App* add_subdivision_command(CLI::App& parent, const std::shared_ptr<SubdivisionArgs>& args) {
   CLI::App* sub = parent.add_subcommand(
-      "subdivision", "Subdivide each mesh with the reference's Loop (weights=loop) and "
-                     "Catmull-Clark and with OpenMesh's LoopT and CatmullClarkT, and compare.");
+      "subdivision",
+      "Subdivide each mesh with the reference's Loop (weights=loop) and "
+      "Catmull-Clark and with OpenMesh's LoopT and CatmullClarkT, and compare.");
   sub->add_option("FILE", args->files, "mesh files (.obj, .off or .ply)")->required();
   sub->add_option("--scheme", args->scheme, "loop, catmull-clark or all (default all)")
       ->check(CLI::IsMember({"loop", "catmull-clark", "all"}));
@@ -157,15 +159,17 @@ Command add_crosscheck_command(CLI::App& app) {
   auto args = std::make_shared<CrosscheckArgs>();
   CLI::App* sub = app.add_subcommand("crosscheck", "Check the reference against OpenMesh.");
   sub->require_subcommand(1);
-  CLI::App* local = sub->add_subcommand(
-      "local-ops", "Rebuild each mesh in OpenMesh, then run random flip/split/collapse "
-                   "sequences in the reference and in OpenMesh and compare them.");
+  CLI::App* local =
+      sub->add_subcommand("local-ops",
+                          "Rebuild each mesh in OpenMesh, then run random flip/split/collapse "
+                          "sequences in the reference and in OpenMesh and compare them.");
   local->add_option("FILE", args->files, "mesh files (.obj, .off or .ply)")->required();
   local->add_option("--ops", args->options.operations, "operations per file (default 1000)")
       ->check(CLI::Range(std::size_t{0}, std::size_t{1} << 30));
   local->add_option("--seed", args->options.seed, "seed of the random sequence (default 1)");
-  local->add_option("--compare-every", args->options.compare_every,
-                    "compare whole meshes every N operations (default 25)")
+  local
+      ->add_option("--compare-every", args->options.compare_every,
+                   "compare whole meshes every N operations (default 25)")
       ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 30));
   local->footer(
       "Refusals must agree with OpenMesh's is_flip_ok / is_collapse_ok, except collapse rule\n"
@@ -176,7 +180,8 @@ Command add_crosscheck_command(CLI::App& app) {
   auto subdivision_args = std::make_shared<SubdivisionArgs>();
   CLI::App* subdivision = add_subdivision_command(*sub, subdivision_args);
   return {sub, [args, subdivision, subdivision_args] {
-            return subdivision->parsed() ? run_subdivision(*subdivision_args) : run_local_ops(*args);
+            return subdivision->parsed() ? run_subdivision(*subdivision_args)
+                                         : run_local_ops(*args);
           }};
 }
 

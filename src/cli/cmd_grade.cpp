@@ -69,7 +69,8 @@ int regenerate(const GradeArgs& args) {
 void print_feedback(const grader::GradeReport& report) {
   for (const grader::TestResult& test : report.tests) {
     if (test.passed || test.output.empty()) continue;
-    std::cout << "\n" << test.id << ": " << terminal_safe(test.reason) << "\n"
+    std::cout << "\n"
+              << test.id << ": " << terminal_safe(test.reason) << "\n"
               << terminal_safe_block(test.output, "  ");
   }
 }

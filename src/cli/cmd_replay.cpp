@@ -14,7 +14,6 @@
 #include <memory>
 #include <optional>
 #include <string>
-
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -71,8 +70,7 @@ std::string write_failing_step(const grader::TestCase& test, const grader::Task&
   write_mesh(before, before_path);
   std::cout << "failing operation #" << failing + 1 << ": "
             << grader::describe(grader::local_ops_task(task).operations[failing])
-            << "\nthe mesh just before it: "
-            << before_path << '\n';
+            << "\nthe mesh just before it: " << before_path << '\n';
   const nlohmann::json scene = {
       {"mesh", test.id + ".input.obj"},
       {"display", {{"wireframe", true}, {"boundary", true}}},
@@ -158,8 +156,7 @@ int run_replay(const ReplayArgs& args) {
   write_mesh(grader::make_input(test), input_path);
   const Mesh input = read_mesh(input_path).mesh;
   if (grader::is_query_test(test)) return replay_queries(test, input, input_path, args);
-  if (grader::is_subdivision_test(test))
-    return replay_subdivision(test, input, input_path, args);
+  if (grader::is_subdivision_test(test)) return replay_subdivision(test, input, input_path, args);
   const bool from_files = args.expected_files || !grader::reference_available();
   const grader::Expected expected =
       from_files ? grader::load_expected(test, input, grader::default_expected_dir())
@@ -179,8 +176,8 @@ int run_replay(const ReplayArgs& args) {
   if (!verdict.passed) {
     std::cout << terminal_safe_block(verdict.details, "");
     if (!expected.operations.empty())
-      view_path = write_failing_step(test, task, input,
-                                     grader::failing_operation(test, task, input, expected, result), dir);
+      view_path = write_failing_step(
+          test, task, input, grader::failing_operation(test, task, input, expected, result), dir);
   }
   if (kViewer && !args.view)
     std::cout << "(add --view to open " << (verdict.passed ? "it" : "the failing step")

@@ -16,11 +16,11 @@ namespace dgp {
 
 struct CrosscheckReport {
   bool passed = true;
-  std::size_t operations = 0;         // operations compared (applied or refused on both sides)
-  std::size_t refusals_agreed = 0;    // operations both sides refused
-  std::size_t excluded = 0;           // refusals by an [ours] rule, which OpenMesh allows
+  std::size_t operations = 0;       // operations compared (applied or refused on both sides)
+  std::size_t refusals_agreed = 0;  // operations both sides refused
+  std::size_t excluded = 0;         // refusals by an [ours] rule, which OpenMesh allows
   std::size_t flips = 0, splits = 0, collapses = 0;  // operations applied on both sides
-  std::string first_disagreement;     // empty when passed
+  std::string first_disagreement;                    // empty when passed
 };
 
 // Rebuilds `mesh` in OpenMesh (PolyMesh, faces in our order) and back (OpenMesh -> soup ->
@@ -29,9 +29,9 @@ struct CrosscheckReport {
 CrosscheckReport crosscheck_rebuild(const Mesh& mesh);
 
 struct LocalOpsOptions {
-  std::size_t operations = 1000;  // random operations to attempt
-  std::uint64_t seed = 1;         // std::mt19937_64 seed for the edges and operations
-  std::size_t compare_every = 25; // compare whole meshes after every this many (and at the end)
+  std::size_t operations = 1000;   // random operations to attempt
+  std::uint64_t seed = 1;          // std::mt19937_64 seed for the edges and operations
+  std::size_t compare_every = 25;  // compare whole meshes after every this many (and at the end)
   // For the tests only: the first operation at or after this index that both sides would
   // apply is done on our side but skipped on OpenMesh's, so the check must fail.
   std::size_t skip_on_openmesh = std::numeric_limits<std::size_t>::max();
@@ -45,8 +45,7 @@ struct LocalOpsOptions {
 // Stops at the first disagreement. \throw InvalidInput for a non-triangle mesh
 // [O(operations * (degree + (V + F log F) / compare_every))].
 CrosscheckReport crosscheck_local_ops(const Mesh& mesh, const LocalOpsOptions& options = {});
-CrosscheckReport crosscheck_local_ops(const Mesh& mesh, std::size_t operations,
-                                      std::uint64_t seed);
+CrosscheckReport crosscheck_local_ops(const Mesh& mesh, std::size_t operations, std::uint64_t seed);
 
 // A copy of `mesh` with every face fan-triangulated by the reference's triangulate_face,
 // or nullopt when it refuses a face (a polygon whose fan would duplicate an edge) [O(H)].

@@ -27,7 +27,8 @@ std::vector<FaceKey> face_set(const OMesh& mesh, const std::vector<Index>& index
   for (auto f : mesh.faces()) {
     FaceKey key;
     for (auto v : mesh.fv_range(f))
-      key.push_back(static_cast<std::size_t>(v.idx()) < index_of.size() ? index_of[v.idx()] : kNoIndex);
+      key.push_back(static_cast<std::size_t>(v.idx()) < index_of.size() ? index_of[v.idx()]
+                                                                        : kNoIndex);
     faces.push_back(normalised(std::move(key)));
   }
   std::sort(faces.begin(), faces.end());

@@ -38,8 +38,11 @@ glm::dvec3 to_glm(const OpenMesh::Vec3d& p) { return {p[0], p[1], p[2]}; }
 class Session {
  public:
   Session(const Mesh& mesh, const LocalOpsOptions& options)
-      : ours_(mesh), om_(crosscheck::to_openmesh<OmTriMesh>(mesh)), options_(options),
-        rng_(options.seed), reference_(reference_track()),
+      : ours_(mesh),
+        om_(crosscheck::to_openmesh<OmTriMesh>(mesh)),
+        options_(options),
+        rng_(options.seed),
+        reference_(reference_track()),
         tolerance_(1e-12 * std::max(bounding_box(mesh).diagonal(), 1e-300)) {}
 
   CrosscheckReport run() {
@@ -59,9 +62,11 @@ class Session {
     const Vertex a = e.v0(), b = e.v1();
     const OmVertex ha = handle(a), hb = handle(b);
     if (!ha.is_valid() || !hb.is_valid())
-      return fail("op #" + std::to_string(op_) + ": " + pair(a, b) + " has no OpenMesh counterpart");
+      return fail("op #" + std::to_string(op_) + ": " + pair(a, b) +
+                  " has no OpenMesh counterpart");
     const auto heh = om_.mesh.find_halfedge(ha, hb);
-    if (!heh.is_valid()) return fail("op #" + std::to_string(op_) + ": OpenMesh has no " + pair(a, b));
+    if (!heh.is_valid())
+      return fail("op #" + std::to_string(op_) + ": OpenMesh has no " + pair(a, b));
     ++report_.operations;
     if (kind == 0) flip(e, om_.mesh.edge_handle(heh));
     if (kind == 1) split(e, om_.mesh.edge_handle(heh));
@@ -97,8 +102,9 @@ class Session {
   void split(Edge e, OpenMesh::EdgeHandle eh) {
     const OmVertex a = handle(e.v0()), b = handle(e.v1());
     const std::optional<Vertex> m = reference_.split_edge(ours_, e);
-    if (!m) return fail("op #" + std::to_string(op_) + " split of " + pair(e.v0(), e.v1()) +
-                        ": the reference refused a split");
+    if (!m)
+      return fail("op #" + std::to_string(op_) + " split of " + pair(e.v0(), e.v1()) +
+                  ": the reference refused a split");
     ++report_.splits;
     if (skipped()) return;
     const OmVertex vh = om_.mesh.split(eh, 0.5 * (om_.mesh.point(a) + om_.mesh.point(b)));
@@ -183,7 +189,8 @@ void Session::compare() {
   if (!faces.empty()) return fail(when + faces);
   for (Vertex v : ours_.vertices()) {
     const OmVertex vh = handle(v);
-    if (!vh.is_valid()) return fail(when + "v" + std::to_string(v.index()) + " has no OpenMesh counterpart");
+    if (!vh.is_valid())
+      return fail(when + "v" + std::to_string(v.index()) + " has no OpenMesh counterpart");
     const double d = glm::length(v.position() - to_glm(om_.mesh.point(vh)));
     if (!(d <= tolerance_))
       return fail(when + "v" + std::to_string(v.index()) + " is " + std::to_string(d) +

@@ -60,8 +60,8 @@ CrosscheckReport crosscheck_rebuild(const Mesh& mesh) {
   std::vector<Index> identity(copy.mesh.n_vertices());
   for (std::size_t i = 0; i < identity.size(); ++i) identity[i] = static_cast<Index>(i);
   const auto our_faces = crosscheck::face_set(mesh, true);
-  if (std::string d = crosscheck::face_set_difference(our_faces,
-                                                      crosscheck::face_set(copy.mesh, identity));
+  if (std::string d =
+          crosscheck::face_set_difference(our_faces, crosscheck::face_set(copy.mesh, identity));
       !d.empty())
     return fail(report, "OpenMesh copy: " + d), report;
   const Mesh back = mesh_from_soup(crosscheck::soup_from_openmesh(copy.mesh));

@@ -6,8 +6,8 @@
 
 #include "grader/catalog_helpers.h"
 #include "grader/runner_ops.h"
-#include "mesh/geometry.h"
 #include "mesh/builder.h"
+#include "mesh/geometry.h"
 #include "mesh/soup.h"
 
 namespace dgp::grader::entries {

@@ -86,7 +86,11 @@ TestResult grade_one(const TestCase& test, const Setup& setup, const fs::path& f
   fs::create_directories(folder);
   write_mesh(make_input(test), (folder / "input.obj").string());
   const Mesh input = read_mesh((folder / "input.obj").string()).mesh;  // what the runner reads
-  PartContext context{folder, setup.runner, setup.track, setup.from_files, setup.expected_dir,
+  PartContext context{folder,
+                      setup.runner,
+                      setup.track,
+                      setup.from_files,
+                      setup.expected_dir,
                       [&](std::size_t items, ResultBundle& bundle, double* cpu_seconds) {
                         return receive(test, setup, folder, input, items, bundle, cpu_seconds);
                       }};
@@ -95,9 +99,8 @@ TestResult grade_one(const TestCase& test, const Setup& setup, const fs::path& f
   result.score = verdict.passed ? test.points : 0;
   result.reason = verdict.passed ? "passed" : verdict.reason;
   if (!verdict.passed) {
-    result.output =
-        verdict.details + "\nseed " + std::to_string(test.seed) + "\nreplay: ./lab replay " +
-        test.id + " --view";
+    result.output = verdict.details + "\nseed " + std::to_string(test.seed) +
+                    "\nreplay: ./lab replay " + test.id + " --view";
   }
   result.seconds = since(start);
   return result;

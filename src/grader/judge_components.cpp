@@ -62,16 +62,16 @@ Verdict compare_component(const TestCase& test, const Mesh& yours, const Mesh& e
   };
   if (yours.n_vertices() != expected.n_vertices() || yours.n_edges() != expected.n_edges() ||
       yours.n_faces() != expected.n_faces())
-    return differs("your copy has " + std::to_string(yours.n_vertices()) + " vertices, " +
-                   std::to_string(yours.n_edges()) + " edges and " +
-                   std::to_string(yours.n_faces()) + " faces; the reference's has " +
-                   std::to_string(expected.n_vertices()) + ", " +
-                   std::to_string(expected.n_edges()) + " and " +
-                   std::to_string(expected.n_faces()));
+    return differs(
+        "your copy has " + std::to_string(yours.n_vertices()) + " vertices, " +
+        std::to_string(yours.n_edges()) + " edges and " + std::to_string(yours.n_faces()) +
+        " faces; the reference's has " + std::to_string(expected.n_vertices()) + ", " +
+        std::to_string(expected.n_edges()) + " and " + std::to_string(expected.n_faces()));
   std::vector<Halfedge> mine;
   Halfedge anchor;
   if (your_outcome && expected_outcome && your_outcome->element && expected_outcome->element) {
-    const std::vector<Halfedge> theirs = candidates(expected, *expected_outcome->element, tolerance);
+    const std::vector<Halfedge> theirs =
+        candidates(expected, *expected_outcome->element, tolerance);
     if (!theirs.empty()) anchor = theirs.front();
     mine = candidates(yours, *your_outcome->element, tolerance);
     if (expected_outcome->element->kind == ElementKind::Vertex && !theirs.empty())

@@ -106,7 +106,8 @@ std::optional<Verdict> whole_mesh_problem(const Mesh& your_mesh, const Mesh& exp
 
 Verdict judge_mesh(const TestCase& test, const Mesh& your_mesh, const Mesh& expected_mesh,
                    const Outcome* your_last, const Outcome* expected_last) {
-  if (std::optional<Verdict> problem = whole_mesh_problem(your_mesh, expected_mesh)) return *problem;
+  if (std::optional<Verdict> problem = whole_mesh_problem(your_mesh, expected_mesh))
+    return *problem;
   if (expected_mesh.n_edges() == 0) return {true, "passed", ""};
   const double diagonal = std::max(bounding_box(expected_mesh).diagonal(), 1e-300);
   const Anchors anchors =

@@ -24,7 +24,8 @@ namespace {
 // (runner_filter.h), else `describe`.
 std::string refusal_or(int exit_code, const std::string& output, const std::string& describe) {
   const auto at = output.find(kRefusedSyscallPhrase);
-  const auto end = at == std::string::npos ? at : output.find('`', at + std::strlen(kRefusedSyscallPhrase));
+  const auto end =
+      at == std::string::npos ? at : output.find('`', at + std::strlen(kRefusedSyscallPhrase));
   if (exit_code != kRefusedSyscallExit || end == std::string::npos) return describe;
   return output.substr(at, end + 1 - at);
 }

@@ -1,11 +1,10 @@
 // Reading a student's relocatable object (ELF64, as the submission compiler writes it) for
 // the symbol check: every symbol with its binding, kind and COMDAT membership, and the
 // section names. The bytes are untrusted, so every offset is checked before it is used.
-#include <cxxabi.h>
-#include <elf.h>
-
 #include <cstdlib>
 #include <cstring>
+#include <cxxabi.h>
+#include <elf.h>
 #include <memory>
 #include <string_view>
 

@@ -23,8 +23,8 @@ const PartRunner& part_runner(std::string_view name) {
     if (runner.part == name) return runner;
     known += (known.empty() ? "" : ", ") + std::string(runner.part);
   }
-  throw InvalidInput("unknown grader part '" + std::string(name.substr(0, 40)) + "' (known: " +
-                     known + ")");
+  throw InvalidInput("unknown grader part '" + std::string(name.substr(0, 40)) +
+                     "' (known: " + known + ")");
 }
 
 }  // namespace dgp::grader

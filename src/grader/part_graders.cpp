@@ -22,8 +22,8 @@ const PartGrader& part_grader(std::string_view name) {
     if (grader->name() == name) return *grader;
     known += (known.empty() ? "" : ", ") + std::string(grader->name());
   }
-  throw InvalidInput("unknown grader part '" + std::string(name.substr(0, 40)) + "' (known: " +
-                     known + ")");
+  throw InvalidInput("unknown grader part '" + std::string(name.substr(0, 40)) +
+                     "' (known: " + known + ")");
 }
 
 }  // namespace dgp::grader

@@ -1,7 +1,5 @@
 #include "grader/protocol.h"
 
-#include "mesh/mesh.h"
-
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -11,6 +9,7 @@
 
 #include "grader/protocol_json.h"
 #include "mesh/errors.h"
+#include "mesh/mesh.h"
 
 namespace dgp::grader {
 namespace {
@@ -72,8 +71,8 @@ json read_json_file(const std::filesystem::path& path, std::size_t max_bytes) {
 bool is_plain_name(const std::string& name);
 
 // The framework's members of a task or result; the rest of the object is the part's.
-constexpr std::array<const char*, 8> kTaskFields = {"test", "part", "track", "local_ops_track",
-                                                    "checked", "input", "mesh", "stopped"};
+constexpr std::array<const char*, 8> kTaskFields = {"test",    "part",  "track", "local_ops_track",
+                                                    "checked", "input", "mesh",  "stopped"};
 
 // `j` without the framework's members: the part's payload.
 json payload_of(json j) {
@@ -171,12 +170,9 @@ glm::dvec3 position_from_json(const json& j, const char* field) {
 }
 
 void write_task(const Task& task, const std::filesystem::path& path) {
-  const json framework = {{"test", task.test},
-                          {"part", task.part},
-                          {"track", task.track},
-                          {"local_ops_track", task.local_ops_track},
-                          {"checked", task.checked},
-                          {"input", task.input},
+  const json framework = {{"test", task.test},       {"part", task.part},
+                          {"track", task.track},     {"local_ops_track", task.local_ops_track},
+                          {"checked", task.checked}, {"input", task.input},
                           {"mesh", task.mesh}};
   write_json_file(with_payload(task.payload, framework), path);
 }

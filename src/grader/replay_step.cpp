@@ -26,8 +26,7 @@ std::optional<std::size_t> first_failed_outcome(const Expected& expected,
 
 }  // namespace
 
-bool meshes_differ_after(const TestCase& test, const Task& task,
-                         const Mesh& input, std::size_t k) {
+bool meshes_differ_after(const TestCase& test, const Task& task, const Mesh& input, std::size_t k) {
   const auto run = [&](const std::string& track, Mesh& mesh) {
     Task prefix = first_operations(task, k + 1);
     prefix.track = track;
@@ -40,7 +39,7 @@ bool meshes_differ_after(const TestCase& test, const Task& task,
   const LocalOpsResult reference_run = run("reference", reference);
   if (your_run.outcomes.size() != k + 1 || reference_run.outcomes.size() != k + 1) return true;
   return !judge_mesh(test, yours, reference, &your_run.outcomes.back(),
-                             &reference_run.outcomes.back())
+                     &reference_run.outcomes.back())
               .passed;
 }
 
@@ -64,9 +63,8 @@ std::size_t failing_operation(const TestCase& test, const Task& task, const Mesh
   if (!reference_available())  // nothing to compare with: the last operation
     return failing_operation(expected, result,
                              [&](std::size_t k) { return k + 1 >= result.outcomes.size(); });
-  return failing_operation(expected, result, [&](std::size_t k) {
-    return meshes_differ_after(test, task, input, k);
-  });
+  return failing_operation(
+      expected, result, [&](std::size_t k) { return meshes_differ_after(test, task, input, k); });
 }
 
 }  // namespace dgp::grader

@@ -26,7 +26,6 @@ std::size_t failing_operation(const Expected& expected, const LocalOpsResult& re
 
 // Whether the meshes after operations 0..k of `task`, run on the task's track and on the
 // reference, differ as the judge compares meshes [O(k * V) plus the comparison].
-bool meshes_differ_after(const TestCase& test, const Task& task, const Mesh& input,
-                         std::size_t k);
+bool meshes_differ_after(const TestCase& test, const Task& task, const Mesh& input, std::size_t k);
 
 }  // namespace dgp::grader

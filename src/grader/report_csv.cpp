@@ -50,8 +50,8 @@ std::string csv_row(const GradebookRow& row, const std::vector<std::string>& col
 std::string csv_field(std::string_view text) {
   // A spreadsheet runs a cell that starts with one of these as a formula (OWASP's CSV
   // injection advice): a leading ' makes it text. Student names are folder names.
-  const bool is_formula = !text.empty() && std::string_view("=+-@\t\r").find(text.front()) !=
-                                               std::string_view::npos;
+  const bool is_formula =
+      !text.empty() && std::string_view("=+-@\t\r").find(text.front()) != std::string_view::npos;
   std::string cell;  // appended piecewise: GCC 12 -O3 warns falsely (-Wrestrict) on "'" + string
   if (is_formula) cell += '\'';
   cell += text;

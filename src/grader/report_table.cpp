@@ -132,8 +132,9 @@ void print_table(const GradeReport& report, std::ostream& out, bool colour) {
   const std::vector<AssignmentTotal> totals = assignment_totals(report);
   const Layout layout = layout_of(report, totals);
   out << paint("Grading " + terminal_safe(report.submission) + " (track " +
-                       terminal_safe(report.track) + ")",
-                   kBold) << '\n';
+                   terminal_safe(report.track) + ")",
+               kBold)
+      << '\n';
   if (report.build_failed) {
     out << paint("The submission was not graded:", kRed) << '\n';
     out << terminal_safe_block(report.build_output, "  | ");

@@ -8,8 +8,8 @@
 #include <string_view>
 #include <unistd.h>
 
-#include "grader/raw_dump.h"
 #include "grader/part.h"
+#include "grader/raw_dump.h"
 #include "mesh/errors.h"
 #include "mesh/io.h"
 

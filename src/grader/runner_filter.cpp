@@ -4,16 +4,15 @@
 // and those run after every prioritised constructor. A refused system call raises SIGSYS;
 // the handler names it on stderr and exits with kRefusedSyscallExit, which the judge turns
 // into "the sandbox refused system call `execve`".
-#include <seccomp.h>
+#include "grader/runner_filter.h"
 
 #include <cerrno>
 #include <csignal>
 #include <cstring>
 #include <sched.h>
+#include <seccomp.h>
 #include <sys/syscall.h>
 #include <unistd.h>
-
-#include "grader/runner_filter.h"
 
 namespace {
 
@@ -24,14 +23,25 @@ struct Refused {
 
 // Programs, processes, sockets, debugging and namespaces. clone is refused only without
 // CLONE_THREAD (below), so threads still work.
-constexpr Refused kRefused[] = {
-    {SYS_execve, "execve"},   {SYS_execveat, "execveat"},     {SYS_fork, "fork"},
-    {SYS_vfork, "vfork"},     {SYS_socket, "socket"},         {SYS_socketpair, "socketpair"},
-    {SYS_connect, "connect"}, {SYS_bind, "bind"},             {SYS_listen, "listen"},
-    {SYS_accept, "accept"},   {SYS_accept4, "accept4"},       {SYS_ptrace, "ptrace"},
-    {SYS_mount, "mount"},     {SYS_umount2, "umount2"},       {SYS_unshare, "unshare"},
-    {SYS_setns, "setns"},     {SYS_pivot_root, "pivot_root"}, {SYS_clone, "clone"},
-    {SYS_process_vm_writev, "process_vm_writev"}};
+constexpr Refused kRefused[] = {{SYS_execve, "execve"},
+                                {SYS_execveat, "execveat"},
+                                {SYS_fork, "fork"},
+                                {SYS_vfork, "vfork"},
+                                {SYS_socket, "socket"},
+                                {SYS_socketpair, "socketpair"},
+                                {SYS_connect, "connect"},
+                                {SYS_bind, "bind"},
+                                {SYS_listen, "listen"},
+                                {SYS_accept, "accept"},
+                                {SYS_accept4, "accept4"},
+                                {SYS_ptrace, "ptrace"},
+                                {SYS_mount, "mount"},
+                                {SYS_umount2, "umount2"},
+                                {SYS_unshare, "unshare"},
+                                {SYS_setns, "setns"},
+                                {SYS_pivot_root, "pivot_root"},
+                                {SYS_clone, "clone"},
+                                {SYS_process_vm_writev, "process_vm_writev"}};
 
 void write_text(const char* text) {
   const std::size_t size = std::strlen(text);

@@ -72,7 +72,8 @@ void swap_orientation(Mesh& mesh, Index e) {
   for (const auto& [index, record] : neighbours) mesh.restore_halfedge(index, record);
   for (Index v : {r0.vertex, r1.vertex}) {
     const Index stored = mesh.vertex_halfedge(v);
-    if (stored == h0 || stored == h1) mesh.restore_vertex(v, swapped(stored), mesh.vertex_position(v));
+    if (stored == h0 || stored == h1)
+      mesh.restore_vertex(v, swapped(stored), mesh.vertex_position(v));
   }
   for (Index f : {r0.face, r1.face}) {
     if (f == kNoIndex) continue;

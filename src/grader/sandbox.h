@@ -70,7 +70,7 @@ struct SandboxOutcome {
   bool result_too_large = false;
   double wall_seconds = 0;
   double cpu_seconds = 0;  // user + system time of it and its waited-for children (wait4)
-  SandboxLimits limits;  // the limits it ran under (for describe())
+  SandboxLimits limits;    // the limits it ran under (for describe())
 
   bool exited_cleanly() const { return exit_code == 0 && signal == 0 && !timed_out; }
   // One phrase: "exited with code 3", "killed by SIGSEGV (segmentation fault)",

@@ -115,10 +115,9 @@ void add_parents(std::vector<std::string>& args, const fs::path& path, std::set<
 std::vector<std::string> bwrap_args(const SandboxSpec& spec, int uid, std::size_t program_bytes) {
   // --as-pid-1: bwrap's own pid 1 would exit unreaped, losing the command's CPU time from
   // the caller's wait4 (timing.h); the shell below is pid 1 instead, as with unshare.
-  std::vector<std::string> args = {"/usr/bin/bwrap",      "--die-with-parent", "--new-session",
-                                   "--unshare-ipc",       "--unshare-pid",     "--as-pid-1",
-                                   "--unshare-net",       "--unshare-uts",
-                                   "--unshare-cgroup-try"};
+  std::vector<std::string> args = {"/usr/bin/bwrap", "--die-with-parent", "--new-session",
+                                   "--unshare-ipc",  "--unshare-pid",     "--as-pid-1",
+                                   "--unshare-net",  "--unshare-uts",     "--unshare-cgroup-try"};
   if (uid >= 0) {
     args.insert(args.end(),
                 {"--cap-add", "CAP_SETUID", "--cap-add", "CAP_SETGID", "--cap-add", "CAP_SETPCAP"});

@@ -14,7 +14,7 @@ namespace dgp::grader::detail {
 // The recipe CMake wrote into the build dir (sandbox.cmake: submission_config.json).
 struct SubmissionConfig {
   std::filesystem::path source_dir;
-  std::filesystem::path compiler;  // resolved to the real file
+  std::filesystem::path compiler;            // resolved to the real file
   std::vector<std::string> manifest;         // "student/local_ops.cpp"
   std::vector<std::string> compile_args;     // flags, -D, -I, options (no -Werror)
   std::vector<std::string> include_dirs;     // read-only in the sandbox
@@ -52,7 +52,7 @@ std::string link_runner(const SubmissionConfig& config, const std::filesystem::p
 struct ObjectSymbol {
   std::string name;
   bool defined = false;
-  bool local = false;   // internal linkage: never visible outside the object
+  bool local = false;  // internal linkage: never visible outside the object
   bool weak = false;
   bool comdat = false;  // in a COMDAT group: an inline function's or a template's instance
   bool ifunc = false;   // a GNU indirect function (its resolver runs at load time)
@@ -69,8 +69,7 @@ ObjectFile read_object(const std::string& bytes);
 // The verdict of the symbol check on one student object: "" when clean, else one line per
 // offence naming `file` and the demangled symbol or section. `sanitized`: the sanitizers'
 // module constructors are expected. [O(symbols)]
-std::string check_object_symbols(const ObjectFile& object, const std::string& file,
-                                 bool sanitized);
+std::string check_object_symbols(const ObjectFile& object, const std::string& file, bool sanitized);
 
 // The first `lines` lines of `text`.
 std::string first_lines(const std::string& text, std::size_t lines);

@@ -43,8 +43,8 @@ constexpr std::array<PartBan, 1> kPartBans = {{{"student/queries.cpp", "dgp::que
 
 std::string part_offence(std::string_view name, std::string_view file) {
   for (const PartBan& ban : kPartBans) {
-    const bool is_part = file.size() >= ban.file.size() &&
-                         file.substr(file.size() - ban.file.size()) == ban.file;
+    const bool is_part =
+        file.size() >= ban.file.size() && file.substr(file.size() - ban.file.size()) == ban.file;
     if (is_part && starts_with(name, ban.prefix)) {
       return "calls " + std::string(name) + ": " + std::string(ban.file) +
              " must solve its part itself, without the framework's " +
@@ -67,13 +67,22 @@ std::string call_offence(std::string_view symbol, std::string_view file) {
 
 // Functions a submission must not replace even as an inline or template instance: the
 // allocator, the sanitizers' and the C++ runtime's hooks, the track registry, the clocks.
-constexpr std::array<std::string_view, 13> kHookPrefixes = {
-    "operator new", "operator delete", "__cxa_", "__libc_", "__gxx_", "_init", "_fini",
-    "dgp::register_track", "dgp::track_named", "dgp::student_track", "dgp::reference_track",
-    "dgp::default_track", "dgp::linked_tracks"};
+constexpr std::array<std::string_view, 13> kHookPrefixes = {"operator new",
+                                                            "operator delete",
+                                                            "__cxa_",
+                                                            "__libc_",
+                                                            "__gxx_",
+                                                            "_init",
+                                                            "_fini",
+                                                            "dgp::register_track",
+                                                            "dgp::track_named",
+                                                            "dgp::student_track",
+                                                            "dgp::reference_track",
+                                                            "dgp::default_track",
+                                                            "dgp::linked_tracks"};
 constexpr std::array<std::string_view, 10> kAllocationFunctions = {
-    "malloc", "calloc", "realloc", "free", "aligned_alloc", "posix_memalign", "memalign",
-    "valloc", "pvalloc", "reallocarray"};
+    "malloc",         "calloc",   "realloc", "free",    "aligned_alloc",
+    "posix_memalign", "memalign", "valloc",  "pvalloc", "reallocarray"};
 
 // <new>'s inline placement forms, operator new(unsigned long, void*), are no allocator.
 bool is_placement(std::string_view name) {
@@ -110,17 +119,20 @@ std::string definition_offence(const ObjectSymbol& symbol, bool sanitized) {
   // AddressSanitizer's marker beside each instrumented global: judged as that global.
   if (sanitized && starts_with(name, "__odr_asan.")) name.remove_prefix(11);
   if (symbol.ifunc)
-    return "defines " + symbol.name + " as an indirect function: its resolver would run before main";
+    return "defines " + symbol.name +
+           " as an indirect function: its resolver would run before main";
   if (symbol.local) return "";
   if (is_hook(name)) {
-    return "defines " + symbol.name + ": the allocator, the clocks, main, the track registry and "
+    return "defines " + symbol.name +
+           ": the allocator, the clocks, main, the track registry and "
            "the sanitizer and runtime hooks belong to the framework";
   }
   if (starts_with(name, "dgp::reference::"))
     return "defines " + symbol.name + ": the reference namespace belongs to the framework";
   if (symbol.weak && symbol.comdat) return "";
   if (is_student_name(name)) return "";
-  return "defines " + symbol.name + ": a submission may define only dgp::student:: functions and "
+  return "defines " + symbol.name +
+         ": a submission may define only dgp::student:: functions and "
          "internal helpers (static or in an unnamed namespace)";
 }
 

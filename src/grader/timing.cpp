@@ -76,8 +76,7 @@ std::string number(double x) { return formatted("%.3g", x); }
 }  // namespace
 
 Verdict run_and_judge_speedup(const TestCase& test, const fs::path& runner,
-                              const std::string& track, const fs::path& folder,
-                              const Mesh& input) {
+                              const std::string& track, const fs::path& folder, const Mesh& input) {
   const QuerySpec& spec = query_spec(test);
   QueriesTask naive{spec.make_queries(input, test.seed)};
   QueriesTask bvh{{{QueryKind::BuildBvh}}};
@@ -92,9 +91,8 @@ Verdict run_and_judge_speedup(const TestCase& test, const fs::path& runner,
   Task base = make_task(test, framework.track);
   set_queries_task(base, {});
   std::string failure;
-  const double base_cpu =
-      best_cpu(framework.runner, folder, "baseline", base, test.timeout_seconds,
-               result_bundle_limit(input, 1), failure);
+  const double base_cpu = best_cpu(framework.runner, folder, "baseline", base, test.timeout_seconds,
+                                   result_bundle_limit(input, 1), failure);
   if (!failure.empty()) return {false, "baseline failed", failure};
   double cost[2] = {0, 0};
   const QueriesTask* payloads[2] = {&naive, &bvh};
@@ -128,10 +126,10 @@ Verdict run_and_judge_speedup(const TestCase& test, const fs::path& runner,
   return {false, "too slow",
           "closest_point_bvh was " + number(ratio) +
               " times as fast as closest_point_on_mesh per query, expected at least " +
-              number(spec.min_speedup) + " (CPU time measured by the judge: " +
-              std::to_string(naive.queries.size()) + " naive queries " +
-              seconds(cost[0] * static_cast<double>(naive.queries.size())) + ", " +
-              std::to_string(bvh.queries.size() - 1) + " BVH queries with the build " +
+              number(spec.min_speedup) +
+              " (CPU time measured by the judge: " + std::to_string(naive.queries.size()) +
+              " naive queries " + seconds(cost[0] * static_cast<double>(naive.queries.size())) +
+              ", " + std::to_string(bvh.queries.size() - 1) + " BVH queries with the build " +
               seconds(cost[1] * static_cast<double>(bvh.queries.size() - 1)) + ")"};
 }
 
@@ -146,13 +144,12 @@ Verdict judge_cost([[maybe_unused]] const TestCase& test, [[maybe_unused]] const
   reference.track = "reference";
   const Task base = first_operations(reference, 0);
   std::string failure;
-  const double base_cpu =
-      best_cpu(DGP_REFERENCE_RUNNER_PATH, folder, "baseline", base, test.timeout_seconds,
-               kTrustedResultBytes, failure);
-  const double reference_cpu = failure.empty()
-      ? best_cpu(DGP_REFERENCE_RUNNER_PATH, folder, "reference", reference,
-                                   test.timeout_seconds, kTrustedResultBytes, failure)
-      : 0;
+  const double base_cpu = best_cpu(DGP_REFERENCE_RUNNER_PATH, folder, "baseline", base,
+                                   test.timeout_seconds, kTrustedResultBytes, failure);
+  const double reference_cpu =
+      failure.empty() ? best_cpu(DGP_REFERENCE_RUNNER_PATH, folder, "reference", reference,
+                                 test.timeout_seconds, kTrustedResultBytes, failure)
+                      : 0;
   if (!failure.empty()) return {false, "baseline failed", failure};
   const double reference_cost = std::max(reference_cpu - base_cpu, kResolutionSeconds);
   double your_cost = your_cpu - base_cpu;

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdint>
-
 #include <malloc.h>
 #include <sys/mman.h>
 

@@ -5,8 +5,8 @@
 // halfedge runs from its first soup corner to its second.
 #include "mesh/builder.h"
 
-#include <numeric>
 #include <malloc.h>
+#include <numeric>
 #include <utility>
 
 #include "mesh/big_array.h"

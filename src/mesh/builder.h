@@ -23,13 +23,13 @@ struct BuildOptions {
 };
 
 enum class BuildProblemKind {
-  IndexOutOfRange,         // a corner names a vertex that does not exist
-  RepeatedVertex,          // a face names the same vertex twice
-  TooFewVertices,          // a face with fewer than 3 corners
-  NonManifoldEdge,         // an edge shared by 3 or more faces
-  InconsistentOrientation, // two faces traverse their shared edge in the same direction
-  ComplexVertex,           // the faces around a vertex form more than one fan
-  NonFiniteCoordinate,     // a position with NaN or infinity
+  IndexOutOfRange,          // a corner names a vertex that does not exist
+  RepeatedVertex,           // a face names the same vertex twice
+  TooFewVertices,           // a face with fewer than 3 corners
+  NonManifoldEdge,          // an edge shared by 3 or more faces
+  InconsistentOrientation,  // two faces traverse their shared edge in the same direction
+  ComplexVertex,            // the faces around a vertex form more than one fan
+  NonFiniteCoordinate,      // a position with NaN or infinity
 };
 const char* problem_name(BuildProblemKind kind);  // "non-manifold edge", ...
 
@@ -53,7 +53,7 @@ class BuildError : public TopologyError {
 
 struct BuildResult {
   Mesh mesh;
-  std::vector<Index> vertex_map;   // soup vertex -> mesh vertex (kNoIndex if dropped)
+  std::vector<Index> vertex_map;  // soup vertex -> mesh vertex (kNoIndex if dropped)
   std::size_t dropped_isolated = 0;
 };
 

@@ -291,7 +291,7 @@ Topology analyse(const PolygonSoup& soup, const BuildOptions& options, const cha
   detail::reserve_huge(t.mate, soup.corners.size());
   t.succ.resize(soup.corners.size());  // unset: check_face writes every face's corners
   t.mate.resize(soup.corners.size());  // unset: check_face or pair_bucket writes each
-  std::vector<Index> stamp;  // allocated by the first face of more than 8 corners
+  std::vector<Index> stamp;            // allocated by the first face of more than 8 corners
   for (Index f = 0; f < t.n_faces; ++f) check_face(t, f, stamp);
   group_edges(t);
   check_fans(t);

@@ -47,8 +47,8 @@ struct Topology {
   const PolygonSoup* soup = nullptr;
   std::size_t n_vertices = 0;
   std::size_t n_faces = 0;
-  bool is_triangles = false;  // the soup's face offsets were freed: face f is corners 3f..3f+2
-  std::vector<char> vertex_used;       // per vertex: named by an in-range corner of some face
+  bool is_triangles = false;      // the soup's face offsets were freed: face f is corners 3f..3f+2
+  std::vector<char> vertex_used;  // per vertex: named by an in-range corner of some face
   std::vector<char> vertex_unchecked;  // per vertex: next to a rejected face or a bad edge
   // Per corner, allocated unset and written in full by the analysis.
   detail::UnsetArray<Index> succ;  // the next corner of its face; kNoIndex if rejected

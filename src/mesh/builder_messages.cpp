@@ -117,8 +117,7 @@ std::string format_problem(const Topology& t, const RawProblem& p,
       break;
     case BuildProblemKind::ComplexVertex:
       out << "vertex " << p.vertex << ": faces around it form " << p.a
-          << " separate fans (complex vertex), e.g. faces " << t.face_of(p.b) << " and "
-          << p.face;
+          << " separate fans (complex vertex), e.g. faces " << t.face_of(p.b) << " and " << p.face;
       break;
     case BuildProblemKind::NonFiniteCoordinate:
       out << "vertex " << p.vertex << ": position is not finite ";

@@ -42,7 +42,9 @@ class TopologyError : public Error {
 class IOError : public Error {
  public:
   IOError(const std::string& file, const std::string& where, const std::string& what)
-      : Error(file + (where.empty() ? "" : ":" + where) + ": " + what), file_(file), where_(where) {}
+      : Error(file + (where.empty() ? "" : ":" + where) + ": " + what),
+        file_(file),
+        where_(where) {}
   const std::string& file() const { return file_; }
   const std::string& where() const { return where_; }
 

@@ -26,9 +26,12 @@ Remap Mesh::garbage_collection() {
 #endif
   Remap remap;
   std::size_t nv = 0, ne = 0, nf = 0;
-  remap.vertex = compaction(vertex_slots(), [&](Index i) { return is_erased(ElementKind::Vertex, i); }, nv);
-  remap.edge = compaction(edge_slots(), [&](Index i) { return is_erased(ElementKind::Edge, i); }, ne);
-  remap.face = compaction(face_slots(), [&](Index i) { return is_erased(ElementKind::Face, i); }, nf);
+  remap.vertex = compaction(
+      vertex_slots(), [&](Index i) { return is_erased(ElementKind::Vertex, i); }, nv);
+  remap.edge = compaction(
+      edge_slots(), [&](Index i) { return is_erased(ElementKind::Edge, i); }, ne);
+  remap.face = compaction(
+      face_slots(), [&](Index i) { return is_erased(ElementKind::Face, i); }, nf);
   std::vector<Index> halfedge_remap(halfedges_.size());
   for (Index h = 0; h < halfedges_.size(); ++h) halfedge_remap[h] = remap.halfedge(h);
 
@@ -47,7 +50,8 @@ Remap Mesh::garbage_collection() {
     positions_[to] = positions_[v];
   }
   for (Index f = 0; f < face_halfedge_.size(); ++f)
-    if (remap.face[f] != kNoIndex) face_halfedge_[remap.face[f]] = through(halfedge_remap, face_halfedge_[f]);
+    if (remap.face[f] != kNoIndex)
+      face_halfedge_[remap.face[f]] = through(halfedge_remap, face_halfedge_[f]);
 
   halfedges_.resize(2 * ne);
   vertex_halfedge_.resize(nv);

@@ -79,7 +79,7 @@ class Halfedge : public detail::Handle {
   Vertex vertex() const;  // origin
   Vertex tip() const;     // destination, twin().vertex()
   Edge edge() const;
-  Face face() const;        // null on a boundary halfedge
+  Face face() const;         // null on a boundary halfedge
   bool is_boundary() const;  // has no face
   bool is_erased() const;
 

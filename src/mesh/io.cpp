@@ -11,15 +11,14 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <fcntl.h>
 #include <filesystem>
 #include <memory>
 #include <string_view>
-#include <utility>
-
-#include <fcntl.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <utility>
 
 #include "mesh/big_array.h"
 #include "mesh/io_detail.h"
@@ -42,9 +41,10 @@ void check_readable_path(const std::string& path) {
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);
   if (ec || !fs::exists(st)) {
-    throw IOError(path, "", ec && ec != std::errc::no_such_file_or_directory
-                                ? "cannot access file (" + ec.message() + ")"
-                                : "no such file");
+    throw IOError(path, "",
+                  ec && ec != std::errc::no_such_file_or_directory
+                      ? "cannot access file (" + ec.message() + ")"
+                      : "no such file");
   }
   if (fs::is_directory(st)) throw IOError(path, "", "is a directory, not a mesh file");
   if (!fs::is_regular_file(st)) throw IOError(path, "", "not a regular file");
@@ -81,7 +81,8 @@ class FileBytes {
   // Reads up to the size fstat gives; a file that grows meanwhile gets a larger buffer.
   void read_all(int fd, const std::string& path) {
     struct stat st {};
-    if (::fstat(fd, &st) != 0) throw IOError(path, "", "cannot stat file (" + errno_text(errno) + ")");
+    if (::fstat(fd, &st) != 0)
+      throw IOError(path, "", "cannot stat file (" + errno_text(errno) + ")");
     std::size_t capacity = static_cast<std::size_t>(std::max<off_t>(st.st_size, 0)) + 1;
     for (;;) {
       reserve(capacity, path);
@@ -98,7 +99,8 @@ class FileBytes {
   void reserve(std::size_t capacity, const std::string& path) {
     const std::size_t wanted = capacity;
     capacity = detail::huge_mapping_bytes(capacity);
-    void* fresh = ::mmap(nullptr, capacity, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    void* fresh =
+        ::mmap(nullptr, capacity, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
     if (fresh == MAP_FAILED) throw IOError(path, "", "out of memory reading the file");
     detail::advise_huge_pages(fresh, wanted);
     if (size_ > 0) std::memcpy(fresh, data_, size_);
@@ -193,13 +195,15 @@ MeshFormat format_from_path(const std::string& path) {
   if (ext == ".obj") return MeshFormat::Obj;
   if (ext == ".off") return MeshFormat::Off;
   if (ext == ".ply") return MeshFormat::PlyBinary;
-  throw IOError(path, "", "unknown extension " + (ext.empty() ? std::string("(none)") : "'" + ext + "'") +
-                              " (expected .obj, .off or .ply)");
+  throw IOError(path, "",
+                "unknown extension " + (ext.empty() ? std::string("(none)") : "'" + ext + "'") +
+                    " (expected .obj, .off or .ply)");
 }
 
 PolygonSoup read_soup(const std::string& path) { return read_any(path).soup; }
 
-void write_soup(const PolygonSoup& soup, const std::string& path, std::optional<MeshFormat> format) {
+void write_soup(const PolygonSoup& soup, const std::string& path,
+                std::optional<MeshFormat> format) {
   const MeshFormat fmt = format ? *format : format_from_path(path);
   write_source(detail::WriteSource(soup), path, fmt);
 }
@@ -299,8 +303,8 @@ NumberParse parse_double(std::string_view token, double& out) {
   return std::isfinite(out) ? NumberParse::Ok : NumberParse::NotFinite;
 }
 
-std::string parse_position(const std::vector<std::string_view>& tokens,
-                           const std::string& element, glm::dvec3& out) {
+std::string parse_position(const std::vector<std::string_view>& tokens, const std::string& element,
+                           glm::dvec3& out) {
   for (std::size_t i = 0; i < tokens.size(); ++i) {
     double value = 0;
     const NumberParse r = parse_double(tokens[i], value);

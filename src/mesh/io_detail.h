@@ -5,8 +5,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
-#include <string>
 #include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -145,9 +145,9 @@ enum class PlyRead : std::uint8_t { Ok, End, Bad };  // a body read: value, end 
 
 struct PlyProperty {
   std::string name;
-  PlyScalar type = PlyScalar::Float32;        // the value type (the item type of a list)
+  PlyScalar type = PlyScalar::Float32;  // the value type (the item type of a list)
   bool is_list = false;
-  PlyScalar count_type = PlyScalar::UInt8;    // lists only
+  PlyScalar count_type = PlyScalar::UInt8;  // lists only
 };
 
 struct PlyElement {
@@ -161,12 +161,12 @@ inline constexpr std::size_t kNoPly = static_cast<std::size_t>(-1);
 struct PlyHeader {
   PlyEncoding encoding = PlyEncoding::Ascii;
   std::vector<PlyElement> elements;
-  std::size_t vertex_element = kNoPly;  // index into elements
-  std::size_t face_element = kNoPly;    // kNoPly when the file has no faces
+  std::size_t vertex_element = kNoPly;            // index into elements
+  std::size_t face_element = kNoPly;              // kNoPly when the file has no faces
   std::size_t xyz[3] = {kNoPly, kNoPly, kNoPly};  // property indices in the vertex element
-  std::size_t index_list = kNoPly;      // "vertex_indices" / "vertex_index" in the face element
-  std::size_t body_begin = 0;           // byte offset of the first element
-  std::size_t body_line = 0;            // its line number (ASCII)
+  std::size_t index_list = kNoPly;  // "vertex_indices" / "vertex_index" in the face element
+  std::size_t body_begin = 0;       // byte offset of the first element
+  std::size_t body_line = 0;        // its line number (ASCII)
 };
 
 // Parses and checks the header: known types, x/y/z and an index list present, and counts
@@ -176,8 +176,8 @@ PlyHeader parse_ply_header(std::string_view data, const std::string& file);
 // Binary little-endian PLY whose only list is the face element's index list.
 bool fast_read_ply_binary(const PlyHeader& header, std::string_view data, PolygonSoup& soup);
 
-std::size_t scalar_size(PlyScalar type);        // bytes in binary encoding
-const char* scalar_name(PlyScalar type);        // "uchar", "float", ...
+std::size_t scalar_size(PlyScalar type);  // bytes in binary encoding
+const char* scalar_name(PlyScalar type);  // "uchar", "float", ...
 bool is_integral(PlyScalar type);
 bool fits(PlyScalar type, std::int64_t value);  // within the integral type's range
 double decode_scalar(PlyScalar type, const unsigned char* bytes);  // native byte order
@@ -189,8 +189,8 @@ double decode_scalar(PlyScalar type, const unsigned char* bytes);  // native byt
 class LineCursor {
  public:
   explicit LineCursor(std::string_view text) : text_(text) {}
-  bool next(std::string_view& line);                      // false at the end
-  std::size_t line_number() const { return line_; }       // of the last line returned
+  bool next(std::string_view& line);                             // false at the end
+  std::size_t line_number() const { return line_; }              // of the last line returned
   std::size_t remaining() const { return text_.size() - pos_; }  // bytes not yet returned
 
  private:
@@ -218,8 +218,8 @@ NumberParse parse_double(std::string_view token, double& out);
 
 // Parses the first three tokens as a finite position into `out` and checks that the rest
 // are numbers. Returns "" or the message for `element` ("vertex 3: ... is not a number").
-std::string parse_position(const std::vector<std::string_view>& tokens,
-                           const std::string& element, glm::dvec3& out);
+std::string parse_position(const std::vector<std::string_view>& tokens, const std::string& element,
+                           glm::dvec3& out);
 
 // Parses the whole token as a decimal integer (optional sign); false on garbage/overflow.
 bool parse_int(std::string_view token, std::int64_t& out);

@@ -7,10 +7,11 @@
 #include <algorithm>
 #include <bit>
 #include <charconv>
-#include <climits>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+
+#include <climits>
 
 #include "mesh/big_array.h"
 #include "mesh/io_detail.h"
@@ -128,7 +129,8 @@ ObjCounts count_obj(std::string_view text) {
       if (*p == 'v') ++counts.vertices;
       if (*p == 'f') {
         ++counts.faces;
-        for (const char* q = p + 1; q + 1 < eol; ++q) counts.corners += is_blank(*q) && !is_space(q[1]);
+        for (const char* q = p + 1; q + 1 < eol; ++q)
+          counts.corners += is_blank(*q) && !is_space(q[1]);
       }
     }
     p = eol == end ? end : eol + 1;
@@ -203,7 +205,8 @@ std::size_t fixed_stride(const PlyElement& e) {
   return stride;
 }
 
-bool ply_vertices(const PlyHeader& h, const PlyElement& e, std::string_view& body, PolygonSoup& soup) {
+bool ply_vertices(const PlyHeader& h, const PlyElement& e, std::string_view& body,
+                  PolygonSoup& soup) {
   const std::size_t stride = fixed_stride(e);
   if (stride == 0 || body.size() / stride < e.count) return false;
   std::size_t offset[3];
@@ -309,7 +312,8 @@ bool fast_read_obj(std::string_view text, PolygonSoup& soup) {
 }
 
 bool fast_read_ply_binary(const PlyHeader& header, std::string_view data, PolygonSoup& soup) {
-  if (header.encoding != PlyEncoding::BinaryLittleEndian || std::endian::native != std::endian::little)
+  if (header.encoding != PlyEncoding::BinaryLittleEndian ||
+      std::endian::native != std::endian::little)
     return false;
   std::string_view body = data.substr(header.body_begin);
   const std::uint64_t n_vertices = header.elements[header.vertex_element].count;

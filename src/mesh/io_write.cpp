@@ -36,7 +36,8 @@ WriteSource::WriteSource(const PolygonSoup& soup)
   }
   for (std::size_t v = 0; v < soup.positions.size(); ++v) {
     if (!is_finite(soup.positions[v])) {
-      throw InvalidInput("write_soup: vertex " + std::to_string(v) + " has a non-finite coordinate");
+      throw InvalidInput("write_soup: vertex " + std::to_string(v) +
+                         " has a non-finite coordinate");
     }
   }
   for (std::size_t f = 0; f < soup.n_faces(); ++f) {
@@ -75,7 +76,8 @@ WriteSource::WriteSource(const Mesh& mesh)
     Index h = start;
     std::size_t degree = 0;
     do {
-      if (h >= n_halfedges || degree >= n_halfedges) throw_broken(f, "has a cycle that does not close");
+      if (h >= n_halfedges || degree >= n_halfedges)
+        throw_broken(f, "has a cycle that does not close");
       const HalfedgeRecord& record = mesh.halfedge_record(h);
       if (record.vertex >= n_vertex_slots || mesh.is_erased(ElementKind::Vertex, record.vertex))
         throw_broken(f, "has a corner without a live vertex");
@@ -90,10 +92,12 @@ WriteSource::WriteSource(const Mesh& mesh)
   }
   for (Index v = 0; v < n_vertex_slots; ++v) {
     if (!mesh.is_erased(ElementKind::Vertex, v) && !is_finite(mesh.vertex_position(v))) {
-      throw InvalidInput("write_mesh: vertex " + std::to_string(v) + " has a non-finite coordinate");
+      throw InvalidInput("write_mesh: vertex " + std::to_string(v) +
+                         " has a non-finite coordinate");
     }
   }
-  if (small_face != kNoIndex) throw InvalidInput(too_few_corners("write_mesh", small_face, small_degree));
+  if (small_face != kNoIndex)
+    throw InvalidInput(too_few_corners("write_mesh", small_face, small_degree));
 }
 
 }  // namespace dgp::detail

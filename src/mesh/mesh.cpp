@@ -153,8 +153,7 @@ std::vector<Halfedge> Mesh::boundary_loops() const {
   std::vector<bool> seen(halfedges_.size(), false);
   std::vector<Halfedge> loops;
   for (Index h = 0; h < halfedges_.size(); ++h) {
-    if (seen[h] || is_erased(ElementKind::Halfedge, h) || halfedges_[h].face != kNoIndex)
-      continue;
+    if (seen[h] || is_erased(ElementKind::Halfedge, h) || halfedges_[h].face != kNoIndex) continue;
     loops.push_back(halfedge(h));
     for (Halfedge g : LoopRange(halfedge(h))) seen[g.index()] = true;
   }

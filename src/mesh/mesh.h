@@ -168,7 +168,8 @@ class Mesh {
 
   // True while a FreezeGuard holds this mesh. In checked builds every write (the handle
   // setters, allocation, erase, garbage_collection, reserve, the raw restores, copy
-  // assignment; not a move assignment, which cannot throw) then throws FrozenMesh naming the call; unchecked builds do not look.
+  // assignment; not a move assignment, which cannot throw) then throws FrozenMesh naming the call;
+  // unchecked builds do not look.
   bool is_frozen() const { return frozen_.any(); }
   // Throws FrozenMesh "`call` on a frozen mesh" when frozen. \throw FrozenMesh [O(1)]
   void check_writable(const char* call) const;

@@ -182,9 +182,7 @@ inline bool Halfedge::is_boundary() const {
   DGP_CHECK(kind, "Halfedge::is_boundary");
   return mesh_->halfedges_[index_].face == kNoIndex;
 }
-inline bool Halfedge::is_erased() const {
-  return mesh_->is_erased(ElementKind::Halfedge, index_);
-}
+inline bool Halfedge::is_erased() const { return mesh_->is_erased(ElementKind::Halfedge, index_); }
 inline void Halfedge::set_next(Halfedge next) const {
   DGP_CHECK(kind, "Halfedge::set_next");
   DGP_CHECK_WRITABLE("Halfedge::set_next");
@@ -317,8 +315,7 @@ inline bool Mesh::is_erased(ElementKind kind, Index i) const {
 // --- Attributes ---
 template <class H, class T>
 MeshData<H, T>::MeshData(Mesh& mesh, const T& init)
-    : mesh_(&mesh),
-      data_(std::make_shared<detail::AttributeArray<T>>(mesh.slots(H::kind), init)) {
+    : mesh_(&mesh), data_(std::make_shared<detail::AttributeArray<T>>(mesh.slots(H::kind), init)) {
   mesh.attributes(H::kind).add(data_);
 }
 template <class H, class T>

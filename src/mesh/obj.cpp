@@ -9,13 +9,13 @@
 // This is the exact reader: common files are read by the fast path (io_fast.cpp), which
 // needs neither, and come here only when it gives up.
 
-#include <tiny_obj_loader.h>
-
 #include <algorithm>
 #include <array>
-#include <climits>
 #include <cstdint>
 #include <string>
+
+#include <climits>
+#include <tiny_obj_loader.h>
 
 #include "mesh/errors.h"
 #include "mesh/io_detail.h"
@@ -26,11 +26,11 @@ namespace {
 // Statements of the OBJ specification that carry nothing a polygon soup keeps. Anything
 // else (including tinyobjloader's own "t" and "vw" extensions) is reported as garbage.
 constexpr std::array<std::string_view, 37> kIgnoredStatements = {
-    "vt",     "vn",     "vp",       "g",        "o",          "s",         "usemtl", "mtllib",
-    "l",      "p",      "cstype",   "deg",      "bmat",       "step",      "curv",   "curv2",
-    "surf",   "parm",   "trim",     "hole",     "scrv",       "sp",        "end",    "con",
-    "mg",     "bevel",  "c_interp", "d_interp", "lod",        "shadow_obj", "trace_obj",
-    "ctech",  "stech",  "maplib",   "usemap",   "call",       "csh"};
+    "vt",    "vn",     "vp",       "g",        "o",    "s",          "usemtl",    "mtllib",
+    "l",     "p",      "cstype",   "deg",      "bmat", "step",       "curv",      "curv2",
+    "surf",  "parm",   "trim",     "hole",     "scrv", "sp",         "end",       "con",
+    "mg",    "bevel",  "c_interp", "d_interp", "lod",  "shadow_obj", "trace_obj", "ctech",
+    "stech", "maplib", "usemap",   "call",     "csh"};
 
 constexpr std::int64_t kMaxObjIndex = INT_MAX;  // tinyobjloader stores indices as int
 
@@ -151,8 +151,8 @@ class ObjScanner {
       if (scan_.face_max_index[f] > n) {
         throw IOError(file_, "line " + std::to_string(scan_.face_lines[f]),
                       "face " + std::to_string(f) + ": vertex index " +
-                          std::to_string(scan_.face_max_index[f]) + " is out of range (the file has " +
-                          std::to_string(n) + " vertices)");
+                          std::to_string(scan_.face_max_index[f]) +
+                          " is out of range (the file has " + std::to_string(n) + " vertices)");
       }
     }
   }
@@ -204,16 +204,19 @@ void check_agreement(const ObjScan& scan, const ObjCorners& parsed, const std::s
   std::size_t n_corners = 0;
   for (const std::size_t d : scan.face_degrees) n_corners += d;
   bool is_same = parsed.n_vertices == scan.positions.size() &&
-                 parsed.degrees.size() == scan.face_degrees.size() && parsed.corners.size() == n_corners;
+                 parsed.degrees.size() == scan.face_degrees.size() &&
+                 parsed.corners.size() == n_corners;
   for (std::size_t f = 0; is_same && f < parsed.degrees.size(); ++f) {
     is_same = parsed.degrees[f] == static_cast<unsigned char>(scan.face_degrees[f]);
   }
   if (!is_same) {
-    throw IOError(file, "", "tinyobjloader read " + count_of(parsed.n_vertices, "vertex") + ", " +
-                                count_of(parsed.degrees.size(), "face") + " and " +
-                                count_of(parsed.corners.size(), "corner") + ", the pre-scan " +
-                                std::to_string(scan.positions.size()) + ", " +
-                                std::to_string(scan.face_degrees.size()) + " and " + std::to_string(n_corners));
+    throw IOError(file, "",
+                  "tinyobjloader read " + count_of(parsed.n_vertices, "vertex") + ", " +
+                      count_of(parsed.degrees.size(), "face") + " and " +
+                      count_of(parsed.corners.size(), "corner") + ", the pre-scan " +
+                      std::to_string(scan.positions.size()) + ", " +
+                      std::to_string(scan.face_degrees.size()) + " and " +
+                      std::to_string(n_corners));
   }
 }
 

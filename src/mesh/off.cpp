@@ -37,7 +37,8 @@ class OffReader {
   SoupRead run(bool is_exact) {
     read_header();
     const std::string_view body = text_.substr(text_.size() - cursor_.remaining());
-    if (!is_exact && fast_read_off_body(body, n_vertices_, n_faces_, out_.soup)) return std::move(out_);
+    if (!is_exact && fast_read_off_body(body, n_vertices_, n_faces_, out_.soup))
+      return std::move(out_);
     // Only the exact reader keeps lines. (Reserving them for the fast path too and freeing
     // them unused would raise malloc's mmap threshold and keep the builder's arrays resident.)
     out_.face_lines.reserve(n_faces_);
@@ -104,8 +105,9 @@ class OffReader {
   void read_vertex(std::uint64_t v) {
     const std::string name = "vertex " + std::to_string(v);
     if (!next_content()) {
-      throw IOError(file_, name, "file ends before this vertex (the header announces " +
-                                     std::to_string(n_vertices_) + "; truncated?)");
+      throw IOError(file_, name,
+                    "file ends before this vertex (the header announces " +
+                        std::to_string(n_vertices_) + "; truncated?)");
     }
     if (tokens_.size() < 3) fail(name + ": expected 'x y z'");
     glm::dvec3 xyz(0.0);
@@ -116,11 +118,13 @@ class OffReader {
   void read_face(std::uint64_t f) {
     const std::string name = "face " + std::to_string(f);
     if (!next_content()) {
-      throw IOError(file_, name, "file ends before this face (the header announces " +
-                                     std::to_string(n_faces_) + "; truncated?)");
+      throw IOError(file_, name,
+                    "file ends before this face (the header announces " + std::to_string(n_faces_) +
+                        "; truncated?)");
     }
     std::uint64_t degree = 0;
-    if (!parse_uint(tokens_[0], degree)) fail(name + ": corner count " + quote(tokens_[0]) + " is not an integer");
+    if (!parse_uint(tokens_[0], degree))
+      fail(name + ": corner count " + quote(tokens_[0]) + " is not an integer");
     if (degree < 3) fail(name + ": has " + count_of(degree, "corner") + " (at least 3 needed)");
     if (degree > tokens_.size() - 1) {
       fail(name + ": announces " + count_of(degree, "corner") + " but lists " +

@@ -5,11 +5,12 @@
 
 #include <algorithm>
 #include <bit>
-#include <climits>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <string>
+
+#include <climits>
 
 #include "mesh/errors.h"
 #include "mesh/io_detail.h"
@@ -21,7 +22,8 @@ namespace {
 class BinarySource {
  public:
   BinarySource(std::string_view data, std::size_t offset, bool is_big_endian)
-      : data_(data), offset_(offset),
+      : data_(data),
+        offset_(offset),
         is_swapped_(is_big_endian != (std::endian::native == std::endian::big)) {}
 
   PlyRead read(PlyScalar type, double& out) {
@@ -150,8 +152,9 @@ class PlyBody {
     if (count < 0) fail(e, item, "list '" + p.name + "' has a negative length");
     const auto n = static_cast<std::uint64_t>(count);
     if (!source_.can_hold(n, p.type)) {
-      fail(e, item, "list '" + p.name + "' announces " + std::to_string(n) +
-                        " values, more than the file holds (truncated?)");
+      fail(e, item,
+           "list '" + p.name + "' announces " + std::to_string(n) +
+               " values, more than the file holds (truncated?)");
     }
     return n;
   }
@@ -174,7 +177,10 @@ class PlyBody {
       double xyz[3] = {0, 0, 0};
       for (std::size_t k = 0; k < e.properties.size(); ++k) {
         const PlyProperty& p = e.properties[k];
-        const int axis = k == header_.xyz[0] ? 0 : k == header_.xyz[1] ? 1 : k == header_.xyz[2] ? 2 : -1;
+        const int axis = k == header_.xyz[0]   ? 0
+                         : k == header_.xyz[1] ? 1
+                         : k == header_.xyz[2] ? 2
+                                               : -1;
         if (axis < 0) {
           skip_property(e, i, p);
           continue;
@@ -194,10 +200,12 @@ class PlyBody {
     corners_.clear();
     for (std::uint64_t k = 0; k < n; ++k) {
       const double v = value(e, item, p, p.type);
-      if (v != std::floor(v)) fail(e, item, "vertex index " + number_text(v) + " is not an integer");
+      if (v != std::floor(v))
+        fail(e, item, "vertex index " + number_text(v) + " is not an integer");
       if (!(v >= 0 && v < static_cast<double>(n_vertices_))) {
-        fail(e, item, "vertex index " + number_text(v) + " is out of range (the file has " +
-                          std::to_string(n_vertices_) + " vertices)");
+        fail(e, item,
+             "vertex index " + number_text(v) + " is out of range (the file has " +
+                 std::to_string(n_vertices_) + " vertices)");
       }
       corners_.push_back(static_cast<Index>(v));
     }

@@ -17,11 +17,11 @@ struct ScalarName {
 };
 
 constexpr ScalarName kScalarNames[] = {
-    {"char", PlyScalar::Int8},     {"int8", PlyScalar::Int8},       {"uchar", PlyScalar::UInt8},
-    {"uint8", PlyScalar::UInt8},   {"short", PlyScalar::Int16},     {"int16", PlyScalar::Int16},
-    {"ushort", PlyScalar::UInt16}, {"uint16", PlyScalar::UInt16},   {"int", PlyScalar::Int32},
-    {"int32", PlyScalar::Int32},   {"uint", PlyScalar::UInt32},     {"uint32", PlyScalar::UInt32},
-    {"float", PlyScalar::Float32}, {"float32", PlyScalar::Float32}, {"double", PlyScalar::Float64},
+    {"char", PlyScalar::Int8},      {"int8", PlyScalar::Int8},       {"uchar", PlyScalar::UInt8},
+    {"uint8", PlyScalar::UInt8},    {"short", PlyScalar::Int16},     {"int16", PlyScalar::Int16},
+    {"ushort", PlyScalar::UInt16},  {"uint16", PlyScalar::UInt16},   {"int", PlyScalar::Int32},
+    {"int32", PlyScalar::Int32},    {"uint", PlyScalar::UInt32},     {"uint32", PlyScalar::UInt32},
+    {"float", PlyScalar::Float32},  {"float32", PlyScalar::Float32}, {"double", PlyScalar::Float64},
     {"float64", PlyScalar::Float64}};
 
 constexpr std::uint64_t kMaxCount = kErased - 1;  // vertex and face indices must fit Index
@@ -106,7 +106,8 @@ class HeaderParser {
 
   void parse_element(const std::vector<std::string_view>& t) {
     PlyElement element;
-    if (t.size() != 3 || !parse_uint(t[2], element.count)) fail("expected 'element <name> <count>'");
+    if (t.size() != 3 || !parse_uint(t[2], element.count))
+      fail("expected 'element <name> <count>'");
     element.name = std::string(t[1]);
     for (const PlyElement& e : header_.elements) {
       if (e.name == element.name) fail("second element " + quote(t[1]));
@@ -129,7 +130,8 @@ class HeaderParser {
       p.is_list = true;
       p.count_type = scalar(t[2]);
       p.type = scalar(t[3]);
-      if (!is_integral(p.count_type)) fail("list count type " + quote(t[2]) + " is not an integer type");
+      if (!is_integral(p.count_type))
+        fail("list count type " + quote(t[2]) + " is not an integer type");
     } else {
       if (t.size() != 3) fail("expected 'property <type> <name>'");
       p.type = scalar(t[1]);
@@ -137,7 +139,8 @@ class HeaderParser {
     p.name = std::string(t.back());
     PlyElement& element = header_.elements.back();
     for (const PlyProperty& q : element.properties) {
-      if (q.name == p.name) fail("second property " + quote(p.name) + " in element " + quote(element.name));
+      if (q.name == p.name)
+        fail("second property " + quote(p.name) + " in element " + quote(element.name));
     }
     element.properties.push_back(std::move(p));
   }
@@ -160,7 +163,8 @@ class HeaderParser {
       const char name[2] = {static_cast<char>('x' + axis), '\0'};
       header_.xyz[axis] = find_property(vertex, name);
       if (header_.xyz[axis] == kNoPly || vertex.properties[header_.xyz[axis]].is_list) {
-        throw IOError(file_, "header", std::string("the vertex element has no scalar property '") + name + "'");
+        throw IOError(file_, "header",
+                      std::string("the vertex element has no scalar property '") + name + "'");
       }
     }
     if (vertex.count > kMaxCount) throw IOError(file_, "header", "too many vertices");
@@ -169,7 +173,8 @@ class HeaderParser {
     header_.index_list = find_property(face, "vertex_indices");
     if (header_.index_list == kNoPly) header_.index_list = find_property(face, "vertex_index");
     if (header_.index_list == kNoPly || !face.properties[header_.index_list].is_list) {
-      throw IOError(file_, "header", "the face element has no list property 'vertex_indices' (or 'vertex_index')");
+      throw IOError(file_, "header",
+                    "the face element has no list property 'vertex_indices' (or 'vertex_index')");
     }
     if (face.count > kMaxCount) throw IOError(file_, "header", "too many faces");
   }
@@ -189,7 +194,8 @@ class HeaderParser {
   }
 
   void check_sizes() const {
-    const std::uint64_t room = data_.size() - header_.body_begin + 1;  // the last newline may be missing
+    const std::uint64_t room =
+        data_.size() - header_.body_begin + 1;  // the last newline may be missing
     std::uint64_t total = 0;
     for (const PlyElement& e : header_.elements) {
       const std::uint64_t m = min_item_bytes(e);
@@ -245,7 +251,9 @@ const char* scalar_name(PlyScalar type) {
   return "?";
 }
 
-bool is_integral(PlyScalar type) { return type != PlyScalar::Float32 && type != PlyScalar::Float64; }
+bool is_integral(PlyScalar type) {
+  return type != PlyScalar::Float32 && type != PlyScalar::Float64;
+}
 
 bool fits(PlyScalar type, std::int64_t value) {
   switch (type) {

@@ -12,16 +12,16 @@
 
 namespace dgp {
 
-Mesh tetrahedron();                                    // V4 E6 F4, genus 0
-Mesh cube();                                           // 6 quads, V8 E12
-Mesh icosphere(int levels);                            // 20 * 4^levels triangles, unit sphere
-Mesh uv_sphere(int slices, int stacks);                // triangle caps, quad bands
+Mesh tetrahedron();                      // V4 E6 F4, genus 0
+Mesh cube();                             // 6 quads, V8 E12
+Mesh icosphere(int levels);              // 20 * 4^levels triangles, unit sphere
+Mesh uv_sphere(int slices, int stacks);  // triangle caps, quad bands
 Mesh torus(int major_segments, int minor_segments, double major_radius = 1.0,
-           double minor_radius = 0.35);                // quads, genus 1
+           double minor_radius = 0.35);  // quads, genus 1
 // Unit square [0, 1]^2 at z = 0; triangles split each cell along (i, j) -> (i + 1, j + 1).
-Mesh grid(int nx, int ny, bool triangles = true);      // unit square, one boundary loop
+Mesh grid(int nx, int ny, bool triangles = true);  // unit square, one boundary loop
 // Unit disk at z = 0 whose ring k (radius k / rings) has k * sectors vertices.
-Mesh disk(int rings, int sectors);                     // triangles, one boundary loop
+Mesh disk(int rings, int sectors);  // triangles, one boundary loop
 // Radius 1 around the z axis, z in [-0.5, 0.5]; the lantern has the same dimensions.
 Mesh cylinder(int slices, int stacks, bool triangles = false);  // open: two boundary loops
 // The Schwarz lantern: `stacks` bands of triangles between stacks + 1 rings of `slices`
@@ -37,9 +37,9 @@ void jitter(Mesh& mesh, double fraction, std::uint64_t seed);
 
 // Name-driven construction for the command line and scene files.
 struct PrimitiveInfo {
-  std::string name;                       // "icosphere"
-  std::string description;                // one line for --help
-  std::map<std::string, double> defaults; // parameter -> default, e.g. {"levels", 2}
+  std::string name;                        // "icosphere"
+  std::string description;                 // one line for --help
+  std::map<std::string, double> defaults;  // parameter -> default, e.g. {"levels", 2}
 };
 const std::vector<PrimitiveInfo>& primitive_catalog();
 // \throw InvalidInput naming an unknown primitive or parameter, or a value out of range.

@@ -17,7 +17,7 @@ namespace dgp {
 
 struct PolygonSoup {
   std::vector<glm::dvec3> positions;
-  std::vector<Index> corners;           // every face's corners, concatenated
+  std::vector<Index> corners;              // every face's corners, concatenated
   std::vector<std::size_t> face_begin{0};  // face f is corners[face_begin[f], face_begin[f+1])
 
   std::size_t n_faces() const { return face_begin.size() - 1; }
@@ -28,7 +28,9 @@ struct PolygonSoup {
     corners.insert(corners.end(), face.begin(), face.end());
     face_begin.push_back(corners.size());
   }
-  void add_face(std::initializer_list<Index> face) { add_face(std::span(face.begin(), face.size())); }
+  void add_face(std::initializer_list<Index> face) {
+    add_face(std::span(face.begin(), face.size()));
+  }
   bool operator==(const PolygonSoup&) const = default;
 };
 

@@ -14,26 +14,26 @@
 namespace dgp {
 
 enum class Invariant {
-  IndexRange,          // a record refers to an index outside its array, or is unset
-  ErasedReference,     // a live record refers to an erased element
-  TwinErased,          // one halfedge of an edge is erased and its twin is not
-  NextPrev,            // prev(next(h)) == h and next(prev(h)) == h
-  NextCycle,           // following next from h comes back to h
-  FaceDegree,          // a face's cycle has at least 3 halfedges
-  FaceCycle,           // every halfedge of a face's cycle points to that face
-  FaceHalfedge,        // a face's halfedge points back to the face
-  FaceSimple,          // a face does not visit a vertex twice
-  HalfedgeOrigin,      // h.next().vertex() == h.twin().vertex()
-  VertexHalfedge,      // a vertex's halfedge starts at that vertex
-  VertexFan,           // the fan twin().next() around v visits exactly the halfedges from v
-  BoundaryGap,         // at most one boundary gap around a vertex
-  BoundaryHalfedge,    // a boundary vertex stores its outgoing boundary halfedge
-  BoundaryLoop,        // next of a boundary halfedge is a boundary halfedge
-  IsolatedVertex,      // a vertex without halfedges (unless allowed)
-  DuplicateEdge,       // two edges join the same two vertices
-  FinitePosition,      // positions are finite
-  ZeroAreaFace,        // geometric tier (warning)
-  FoldedFaces,         // geometric tier (warning): neighbouring faces fold onto each other
+  IndexRange,        // a record refers to an index outside its array, or is unset
+  ErasedReference,   // a live record refers to an erased element
+  TwinErased,        // one halfedge of an edge is erased and its twin is not
+  NextPrev,          // prev(next(h)) == h and next(prev(h)) == h
+  NextCycle,         // following next from h comes back to h
+  FaceDegree,        // a face's cycle has at least 3 halfedges
+  FaceCycle,         // every halfedge of a face's cycle points to that face
+  FaceHalfedge,      // a face's halfedge points back to the face
+  FaceSimple,        // a face does not visit a vertex twice
+  HalfedgeOrigin,    // h.next().vertex() == h.twin().vertex()
+  VertexHalfedge,    // a vertex's halfedge starts at that vertex
+  VertexFan,         // the fan twin().next() around v visits exactly the halfedges from v
+  BoundaryGap,       // at most one boundary gap around a vertex
+  BoundaryHalfedge,  // a boundary vertex stores its outgoing boundary halfedge
+  BoundaryLoop,      // next of a boundary halfedge is a boundary halfedge
+  IsolatedVertex,    // a vertex without halfedges (unless allowed)
+  DuplicateEdge,     // two edges join the same two vertices
+  FinitePosition,    // positions are finite
+  ZeroAreaFace,      // geometric tier (warning)
+  FoldedFaces,       // geometric tier (warning): neighbouring faces fold onto each other
 };
 const char* invariant_name(Invariant invariant);  // stable kebab-case id: "next-cycle"
 
@@ -44,7 +44,7 @@ struct Violation {
   Index index;
   Invariant invariant;
   Severity severity = Severity::Error;
-  std::string explanation;  // one line, e.g. "next(h80) = h81 but prev(h81) = h12"
+  std::string explanation;        // one line, e.g. "next(h80) = h81 but prev(h81) = h12"
   std::string to_string() const;  // "h80: next-prev: next(h80) = h81 but prev(h81) = h12"
 };
 

@@ -183,9 +183,8 @@ TEST_CASE("A6 judge: one wrong answer is caught by each kind", "[grader][A6][jud
   }
   SECTION("exact rays: a NaN hit at a triangle whose first two corners coincide") {
     Answered a = answered("A6.ray.exact_edges");
-    const std::size_t k = first_item(a, QueryKind::Ray, [&](const QueryAnswer& answer) {
-      return !answer.hit;
-    });
+    const std::size_t k =
+        first_item(a, QueryKind::Ray, [&](const QueryAnswer& answer) { return !answer.hit; });
     a.result.answers[k].hit = true;
     a.result.answers[k].t = std::numeric_limits<double>::quiet_NaN();
     CHECK(judged(a).reason == "wrong hit");
@@ -231,7 +230,8 @@ TEST_CASE("A6 timing: the judge times naive and BVH runs itself", "[grader][A6][
   CHECK(test.reason == "too slow");
   CHECK(test.output.find("times as fast as closest_point_on_mesh per query, expected at least") !=
         std::string::npos);
-  CHECK(test.output.find("(CPU time measured by the judge: 100 naive queries") != std::string::npos);
+  CHECK(test.output.find("(CPU time measured by the judge: 100 naive queries") !=
+        std::string::npos);
 }
 
 }  // namespace dgp::grader

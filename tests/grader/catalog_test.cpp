@@ -5,9 +5,9 @@
 
 #include <fstream>
 #include <map>
-#include <sstream>
 #include <regex>
 #include <set>
+#include <sstream>
 
 #include <catch2/catch.hpp>
 
@@ -68,7 +68,8 @@ TEST_CASE("every A1 operation has easy, boundary, refusal and random tests", "[g
     INFO(op->name);
     CHECK(kinds[op].count(K::Easy) == 1);
     CHECK((kinds[op].count(K::Refusal) + kinds[op].count(K::Boundary)) >= 1);
-    if (has_hidden_tests() || op == local_op("dissolve_edge")) CHECK(kinds[op].count(K::Random) == 1);
+    if (has_hidden_tests() || op == local_op("dissolve_edge"))
+      CHECK(kinds[op].count(K::Random) == 1);
   }
 }
 
@@ -119,7 +120,8 @@ TEST_CASE("every test's input is a valid mesh and its fixed operation is address
       Mesh addressed = input;  // every round's handles and element are found by position
       for (const OperationSpec& op : ops) {
         std::string why;
-        const bool found = address_operation(addressed, op, locate_tolerance(input), why).has_value();
+        const bool found =
+            address_operation(addressed, op, locate_tolerance(input), why).has_value();
         INFO(why);
         CHECK(found);
       }
@@ -151,9 +153,12 @@ std::vector<std::string> handout_rows(const std::string& handout) {
   std::vector<std::string> rows;
   bool inside = false;
   for (std::string line; std::getline(in, line);) {
-    if (line.rfind("<!-- graded-tests", 0) == 0) inside = true;
-    else if (line.rfind("<!-- end graded-tests", 0) == 0) inside = false;
-    else if (inside && line.rfind("| `", 0) == 0) rows.push_back(line);
+    if (line.rfind("<!-- graded-tests", 0) == 0)
+      inside = true;
+    else if (line.rfind("<!-- end graded-tests", 0) == 0)
+      inside = false;
+    else if (inside && line.rfind("| `", 0) == 0)
+      rows.push_back(line);
   }
   return rows;
 }
@@ -228,11 +233,12 @@ TEST_CASE("handle-choice rounds: each hand-made case runs once per copy, one cop
   }
 }
 
-TEST_CASE("handle-choice rounds: the operated edge runs both ways and each endpoint stores "
-          "each halfedge that touches it",
-          "[grader][catalog][rounds]") {
-  for (const char* id : {"A1.flip.interior", "A1.split.interior", "A1.collapse.interior",
-                         "A1x.dissolve.interior"}) {
+TEST_CASE(
+    "handle-choice rounds: the operated edge runs both ways and each endpoint stores "
+    "each halfedge that touches it",
+    "[grader][catalog][rounds]") {
+  for (const char* id :
+       {"A1.flip.interior", "A1.split.interior", "A1.collapse.interior", "A1x.dissolve.interior"}) {
     INFO(id);
     const TestCase test = select_tests(id).at(0);
     const Mesh input = make_input(test);
@@ -251,10 +257,9 @@ TEST_CASE("handle-choice rounds: the operated edge runs both ways and each endpo
       if (t.face().halfedge() == t) seen.insert("g stores t");
       if (h.next().tip().halfedge() == h.prev()) seen.insert("c stores h.prev()");
     }
-    CHECK(seen == std::set<std::string>{"edge along h", "edge along t", "a stores h",
-                                        "b stores t", "a stores t.next()", "b stores h.next()",
-                                        "f stores h", "f stores h.next()", "g stores t",
-                                        "c stores h.prev()"});
+    CHECK(seen == std::set<std::string>{"edge along h", "edge along t", "a stores h", "b stores t",
+                                        "a stores t.next()", "b stores h.next()", "f stores h",
+                                        "f stores h.next()", "g stores t", "c stores h.prev()"});
   }
 }
 

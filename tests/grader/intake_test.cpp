@@ -275,10 +275,12 @@ TEST_CASE("The symbol check: what a submission calls", "[intake]") {
 
 TEST_CASE("The symbol check: a submission defines only dgp::student:: and internal symbols",
           "[intake]") {
-  const std::string hooks = ": the allocator, the clocks, main, the track registry and the "
-                            "sanitizer and runtime hooks belong to the framework\n";
-  const std::string only = ": a submission may define only dgp::student:: functions and "
-                           "internal helpers (static or in an unnamed namespace)\n";
+  const std::string hooks =
+      ": the allocator, the clocks, main, the track registry and the "
+      "sanitizer and runtime hooks belong to the framework\n";
+  const std::string only =
+      ": a submission may define only dgp::student:: functions and "
+      "internal helpers (static or in an unnamed namespace)\n";
   detail::ObjectFile object;
   object.symbols = {
       symbol("dgp::student::flip_edge(dgp::Mesh&, dgp::Edge)", true),
@@ -289,8 +291,8 @@ TEST_CASE("The symbol check: a submission defines only dgp::student:: and intern
       symbol("main", true),
       symbol("__ubsan_on_report", true, false, true),
       symbol("dgp::register_track(dgp::Track const&)", true),
-      symbol("dgp::track_named(std::basic_string_view<char, std::char_traits<char> >)", true,
-             false, true, true),
+      symbol("dgp::track_named(std::basic_string_view<char, std::char_traits<char> >)", true, false,
+             true, true),
       symbol("std::chrono::_V2::steady_clock::now()", true),
       symbol("operator new(unsigned long)", true),
       symbol("operator new(unsigned long, void*)", true, false, true, true),
@@ -301,25 +303,28 @@ TEST_CASE("The symbol check: a submission defines only dgp::student:: and intern
       symbol("weak_helper()", true, false, true)};
   CHECK(detail::check_object_symbols(object, kFile, false) ==
         "student/local_ops.cpp defines main" + hooks +
-        "student/local_ops.cpp defines __ubsan_on_report" + hooks +
-        "student/local_ops.cpp defines dgp::register_track(dgp::Track const&)" + hooks +
-        "student/local_ops.cpp defines dgp::track_named(std::basic_string_view<char, "
-        "std::char_traits<char> >)" + hooks +
-        "student/local_ops.cpp defines std::chrono::_V2::steady_clock::now()" + hooks +
-        "student/local_ops.cpp defines operator new(unsigned long)" + hooks +
-        "student/local_ops.cpp defines malloc" + hooks +
-        "student/local_ops.cpp defines dgp::reference::flip_edge(dgp::Mesh&, dgp::Edge): the "
-        "reference namespace belongs to the framework\n"
-        "student/local_ops.cpp defines helper()" + only +
-        "student/local_ops.cpp defines dgp::Mesh::check() const" + only +
-        "student/local_ops.cpp defines weak_helper()" + only);
+            "student/local_ops.cpp defines __ubsan_on_report" + hooks +
+            "student/local_ops.cpp defines dgp::register_track(dgp::Track const&)" + hooks +
+            "student/local_ops.cpp defines dgp::track_named(std::basic_string_view<char, "
+            "std::char_traits<char> >)" +
+            hooks + "student/local_ops.cpp defines std::chrono::_V2::steady_clock::now()" + hooks +
+            "student/local_ops.cpp defines operator new(unsigned long)" + hooks +
+            "student/local_ops.cpp defines malloc" + hooks +
+            "student/local_ops.cpp defines dgp::reference::flip_edge(dgp::Mesh&, dgp::Edge): the "
+            "reference namespace belongs to the framework\n"
+            "student/local_ops.cpp defines helper()" +
+            only + "student/local_ops.cpp defines dgp::Mesh::check() const" + only +
+            "student/local_ops.cpp defines weak_helper()" + only);
 }
 
-TEST_CASE("The symbol check: nothing of a submission runs before the runner's filter",
-          "[intake]") {
+TEST_CASE("The symbol check: nothing of a submission runs before the runner's filter", "[intake]") {
   detail::ObjectFile object;
-  object.sections = {".text", ".init_array", ".fini_array", ".init_array.00099",
-                     ".fini_array.00099", ".rela.init_array.00099"};
+  object.sections = {".text",
+                     ".init_array",
+                     ".fini_array",
+                     ".init_array.00099",
+                     ".fini_array.00099",
+                     ".rela.init_array.00099"};
   CHECK(detail::check_object_symbols(object, kFile, true).empty());
   CHECK(detail::check_object_symbols(object, kFile, false) ==
         "student/local_ops.cpp has a constructor or destructor with a priority "

@@ -221,7 +221,8 @@ TEST_CASE("the runner stops, naming the position, when an addressed edge is miss
   OperationSpec op = compute_expected(test, input).operations[0];
   op.to += glm::dvec3(5, 5, 5);
   Mesh mesh = input;
-  const LocalOpsResult result = execute_local_ops(make_task(test, input, {op, op}, "reference"), mesh);
+  const LocalOpsResult result =
+      execute_local_ops(make_task(test, input, {op, op}, "reference"), mesh);
   REQUIRE(result.outcomes.size() == 1);  // stopped after the first
   CHECK(result.outcomes[0].status == OutcomeStatus::Stopped);
   CHECK(contains(result.outcomes[0].message, "your mesh has no vertex at ("));

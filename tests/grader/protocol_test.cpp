@@ -44,14 +44,15 @@ Task sample_task() {
   task.local_ops_track = "reference";
   LocalOpsTask payload;
   payload.locate_tolerance = 1.5e-7;
-  payload.operations = {{local_op("flip_edge"),
-                      {0.1, 0.2, 0.3},
-                      {1, 2, 3},
-                      {0, 0, 0},
-                      {{ElementKind::Edge, {1, 2, 3}, {0.1, 0.2, 0.3}},
-                       {ElementKind::Vertex, {0.1, 0.2, 0.3}, {1, 2, 3}},
-                       {ElementKind::Face, {1, 2, 3}, {0.5, 0, 0}}}},
-                     {local_op("extrude_face"), {0.5, 1.0 / 3.0, 0}, {1, 0, 0}, {0, 0, 0.25}, {}}};
+  payload.operations = {
+      {local_op("flip_edge"),
+       {0.1, 0.2, 0.3},
+       {1, 2, 3},
+       {0, 0, 0},
+       {{ElementKind::Edge, {1, 2, 3}, {0.1, 0.2, 0.3}},
+        {ElementKind::Vertex, {0.1, 0.2, 0.3}, {1, 2, 3}},
+        {ElementKind::Face, {1, 2, 3}, {0.5, 0, 0}}}},
+      {local_op("extrude_face"), {0.5, 1.0 / 3.0, 0}, {1, 0, 0}, {0, 0, 0.25}, {}}};
   set_local_ops_task(task, payload);
   return task;
 }

@@ -10,9 +10,9 @@
 #include <catch2/catch.hpp>
 
 #include "assignment/track.h"
+#include "grader/generators.h"
 #include "grader/judge.h"
 #include "grader/runner.h"
-#include "grader/generators.h"
 #include "mesh/primitives.h"
 
 namespace dgp::grader {
@@ -55,27 +55,39 @@ TEST_CASE("refusal rules: the classifier names a rule exactly when the reference
           "[grader][refusal]") {
   REQUIRE(has_refusal_classifier());
   const std::vector<std::pair<const char*, Mesh>> meshes = {
-      {"tetrahedron", tetrahedron()}, {"cube", cube()},         {"icosphere", icosphere(1)},
-      {"grid", grid(4, 4)},           {"quad grid", grid(3, 3, false)}, {"disk", disk(2, 6)},
-      {"torus", torus(6, 4)},         {"uv sphere", uv_sphere(6, 4)},  {"cylinder", cylinder(6, 2)},
-      {"pillow", pillow()}, {"cut quad pillow", cut_quad_pillow()},
-      {"partly triangulated grid", partly_triangulated_grid()}, {"octahedron", octahedron()}};
+      {"tetrahedron", tetrahedron()},
+      {"cube", cube()},
+      {"icosphere", icosphere(1)},
+      {"grid", grid(4, 4)},
+      {"quad grid", grid(3, 3, false)},
+      {"disk", disk(2, 6)},
+      {"torus", torus(6, 4)},
+      {"uv sphere", uv_sphere(6, 4)},
+      {"cylinder", cylinder(6, 2)},
+      {"pillow", pillow()},
+      {"cut quad pillow", cut_quad_pillow()},
+      {"partly triangulated grid", partly_triangulated_grid()},
+      {"octahedron", octahedron()}};
   std::mt19937_64 rng(7);
   std::map<std::pair<LocalOp, int>, int> seen;
   for (const auto& [name, start] : meshes) {
     Mesh mesh = start;
     for (int step = 0; step < 300; ++step) {
-      const Index h = Index(std::uniform_int_distribution<std::size_t>(0, mesh.n_halfedges() - 1)(rng));
-      const LocalOp op = std::array{local_op("flip_edge"), local_op("collapse_edge"), local_op("dissolve_edge"),
-                                   local_op("triangulate_face"), local_op("split_edge")}[step % 5];
+      const Index h =
+          Index(std::uniform_int_distribution<std::size_t>(0, mesh.n_halfedges() - 1)(rng));
+      const LocalOp op =
+          std::array{local_op("flip_edge"), local_op("collapse_edge"), local_op("dissolve_edge"),
+                     local_op("triangulate_face"), local_op("split_edge")}[step % 5];
       if (op == local_op("triangulate_face") && mesh.halfedge(h).is_boundary()) continue;
-      if (op == local_op("dissolve_edge") && mesh.halfedge(h).is_boundary()) continue;  // its twin's face
+      if (op == local_op("dissolve_edge") && mesh.halfedge(h).is_boundary())
+        continue;  // its twin's face
       const int rule = refusal_rule(mesh, op, h);
       INFO(name << ", step " << step << ", " << op->name << " at h" << h << ": rule " << rule);
       CHECK((rule != 0) == reference_refuses(mesh, op, h));
       ++seen[{op, rule}];
       // Keep the mesh changing so later steps see other neighbourhoods.
-      if (op == local_op("flip_edge") && rule == 0) reference_track().flip_edge(mesh, mesh.halfedge(h).edge());
+      if (op == local_op("flip_edge") && rule == 0)
+        reference_track().flip_edge(mesh, mesh.halfedge(h).edge());
     }
   }
   for (const auto& [key, count] : seen)

@@ -33,7 +33,8 @@ struct Splits {
     payload.locate_tolerance = locate_tolerance(input);
     for (Index e : {0, 10, 20, 30, 40, 50, 60, 70}) {
       const Halfedge h = input.edge(e).halfedge();
-      payload.operations.push_back({local_op("split_edge"), h.vertex().position(), h.tip().position(), {}, {}});
+      payload.operations.push_back(
+          {local_op("split_edge"), h.vertex().position(), h.tip().position(), {}, {}});
     }
     set_local_ops_task(task, payload);
     expected.operations = payload.operations;
@@ -59,7 +60,10 @@ TEST_CASE("replay step: the first differing outcome, else the first differing me
   }
   SECTION("an outcome that differs comes first, without comparing meshes") {
     s.result.outcomes[2] = {OutcomeStatus::Refused, std::nullopt, ""};
-    CHECK(failing_operation(s.expected, s.result, [](std::size_t) -> bool { FAIL(); return true; }) == 2);
+    CHECK(failing_operation(s.expected, s.result, [](std::size_t) -> bool {
+            FAIL();
+            return true;
+          }) == 2);
   }
   SECTION("an operation that stopped is where it went wrong") {
     s.result.outcomes.resize(4);
@@ -67,7 +71,8 @@ TEST_CASE("replay step: the first differing outcome, else the first differing me
     CHECK(failing_operation(s.test, s.task, s.input, s.expected, s.result) == 3);
   }
   SECTION("the reference's own run leaves the reference's mesh after every operation") {
-    for (std::size_t k = 0; k < 8; k += 3) CHECK_FALSE(meshes_differ_after(s.test, s.task, s.input, k));
+    for (std::size_t k = 0; k < 8; k += 3)
+      CHECK_FALSE(meshes_differ_after(s.test, s.task, s.input, k));
   }
 }
 

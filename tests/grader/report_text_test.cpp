@@ -35,13 +35,17 @@ TEST_CASE("terminal_safe: nothing a terminal acts on gets through", "[report]") 
     CHECK(terminal_safe("a\tb") == "a b");
   }
   SECTION("C1 controls (the one-code CSI) and bidi overrides") {
-    CHECK(terminal_safe("\xC2\x9B" "2J") == "?2J");
+    CHECK(terminal_safe("\xC2\x9B"
+                        "2J") == "?2J");
     CHECK(terminal_safe("\xC2\x85next") == "?next");
     CHECK(terminal_safe("evil\xE2\x80\xAEtxt.exe") == "evil?txt.exe");
     CHECK(terminal_safe("\xE2\x81\xA6x\xE2\x81\xA9") == "?x?");
   }
   SECTION("bytes that are not UTF-8 (a raw 8-bit CSI) become U+FFFD") {
-    CHECK(terminal_safe("\x9B" "2J") == "\xEF\xBF\xBD" "2J");
+    CHECK(terminal_safe("\x9B"
+                        "2J") ==
+          "\xEF\xBF\xBD"
+          "2J");
     CHECK(terminal_safe("\xC3") == "\xEF\xBF\xBD");
   }
   SECTION("other text is kept as it is") {
@@ -57,8 +61,7 @@ TEST_CASE("terminal_safe_block: every line after the prefix, filtered", "[report
   CHECK(terminal_safe_block("", "> ") == "");
 }
 
-TEST_CASE("report table: a hostile student name cannot clear the screen or add a row",
-          "[report]") {
+TEST_CASE("report table: a hostile student name cannot clear the screen or add a row", "[report]") {
   GradeReport report = sample_report();
   report.submission = "mallory\033[2J\033]0;owned\007\nFAKE 165";
   report.warnings = {"from the submission:\n\033[31mFAKE warning"};

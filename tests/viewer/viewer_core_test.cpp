@@ -5,16 +5,16 @@
 
 #include <catch2/catch.hpp>
 
+#include "assignment/functions.h"
 #include "mesh/errors.h"
 #include "mesh/geometry.h"
 #include "mesh/primitives.h"
-#include "assignment/functions.h"
 #include "viewer/core/algorithms.h"
-#include "viewer/core/session.h"
 #include "viewer/core/camera.h"
 #include "viewer/core/display.h"
 #include "viewer/core/scene.h"
 #include "viewer/core/selection.h"
+#include "viewer/core/session.h"
 
 using namespace dgp;
 using namespace dgp::viewer;

@@ -130,8 +130,9 @@ TEST_CASE("scripts run the assignment's algorithms with their schema", "[viewer]
         "expect_status finished\nexpect_steps_at_least 10\n");
     CHECK(host.session().run()->request().ops_track == &reference_track());
     CHECK_THROWS_WITH(
-        run(host, "run random_local_operations count=30 track=reference ops_track=student\nwait\n"
-                  "expect_status finished\n"),
+        run(host,
+            "run random_local_operations count=30 track=reference ops_track=student\nwait\n"
+            "expect_status finished\n"),
         Catch::Contains("threw"));
     CHECK_THROWS_AS(run(host, "run random_local_operations ops_track=mine\n"), InvalidInput);
   }

@@ -2,12 +2,13 @@
 // tests/expected), the task of their operations, and judge_local_ops() on what came back;
 // a cost test is then timed against the reference (timing.h).
 
+#include "grader/parts/a1_local_ops.h"
+
 #include <exception>
 
 #include "grader/expected.h"
 #include "grader/judge.h"
 #include "grader/part.h"
-#include "grader/parts/a1_local_ops.h"
 #include "grader/parts/parts.h"
 #include "grader/raw_dump.h"
 #include "grader/timing.h"
@@ -17,14 +18,16 @@ namespace dgp::grader {
 namespace {
 
 Verdict garbled(const IOError& error) {
-  return {false, "garbled result", std::string("the runner's result cannot be read: ") + error.what()};
+  return {false, "garbled result",
+          std::string("the runner's result cannot be read: ") + error.what()};
 }
 
 class LocalOpsGrader final : public PartGrader {
  public:
   std::string_view name() const override { return kLocalOpsPart; }
 
-  Verdict grade(const TestCase& test, const Mesh& input, const PartContext& context) const override {
+  Verdict grade(const TestCase& test, const Mesh& input,
+                const PartContext& context) const override {
     const LocalOpsSpec& spec = local_ops_spec(test);
     const Expected expected = context.expected_from_files
                                   ? load_expected(test, input, context.expected_dir)

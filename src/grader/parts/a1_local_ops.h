@@ -82,7 +82,7 @@ const char* to_string(OpsStopped::Reason reason);  // "invariant_broken", ...
 // running the reference, so later operations address elements that exist by then.
 struct RandomSequence {
   std::vector<std::pair<LocalOp, double>> mix;  // operation, weight
-  std::size_t count = 0;                       // 0: the test's operations are fixed
+  std::size_t count = 0;                        // 0: the test's operations are fixed
 };
 
 // What an A1 test holds beside the framework's TestCase fields.

@@ -1,11 +1,10 @@
 // Part A1's payloads in task.json and result.json (a1_local_ops.h): "locate_tolerance" and
 // "operations" of a task, "outcomes" of a result.
 
-#include "grader/parts/a1_local_ops.h"
-
 #include <array>
 #include <sstream>
 
+#include "grader/parts/a1_local_ops.h"
 #include "grader/protocol_json.h"
 #include "mesh/errors.h"
 
@@ -81,16 +80,21 @@ const char* handle_owner(ElementKind kind) {
 }
 
 json handle_to_json(const HandleChoice& choice) {
-  return {{"kind", kind_name(choice.kind)}, {"from", to_json(choice.from)}, {"to", to_json(choice.to)}};
+  return {
+      {"kind", kind_name(choice.kind)}, {"from", to_json(choice.from)}, {"to", to_json(choice.to)}};
 }
 
 HandleChoice handle_from_json(const json& j) {
   HandleChoice choice;
   const std::string kind = member(j, "kind").get<std::string>();
-  if (kind == kind_name(ElementKind::Vertex)) choice.kind = ElementKind::Vertex;
-  else if (kind == kind_name(ElementKind::Face)) choice.kind = ElementKind::Face;
-  else if (kind == kind_name(ElementKind::Edge)) choice.kind = ElementKind::Edge;
-  else throw InvalidInput("handles: unknown kind '" + kind.substr(0, 40) + "'");
+  if (kind == kind_name(ElementKind::Vertex))
+    choice.kind = ElementKind::Vertex;
+  else if (kind == kind_name(ElementKind::Face))
+    choice.kind = ElementKind::Face;
+  else if (kind == kind_name(ElementKind::Edge))
+    choice.kind = ElementKind::Edge;
+  else
+    throw InvalidInput("handles: unknown kind '" + kind.substr(0, 40) + "'");
   choice.from = position_from_json(member(j, "from"), "handles");
   choice.to = position_from_json(member(j, "to"), "handles");
   return choice;

@@ -1,12 +1,13 @@
 // Part A6's judge: the test's queries, answered by the runner and judged against the
 // framework's own queries (judge_queries); a speed-up test is timed instead (timing.h).
 
+#include "grader/parts/a6_queries.h"
+
 #include <exception>
 
 #include "grader/expected.h"
 #include "grader/judge.h"
 #include "grader/part.h"
-#include "grader/parts/a6_queries.h"
 #include "grader/parts/parts.h"
 #include "grader/timing.h"
 #include "mesh/errors.h"
@@ -18,7 +19,8 @@ class QueriesGrader final : public PartGrader {
  public:
   std::string_view name() const override { return kQueriesPart; }
 
-  Verdict grade(const TestCase& test, const Mesh& input, const PartContext& context) const override {
+  Verdict grade(const TestCase& test, const Mesh& input,
+                const PartContext& context) const override {
     const QuerySpec& spec = query_spec(test);
     if (spec.min_speedup > 0)
       return run_and_judge_speedup(test, context.runner, context.track, context.folder, input);

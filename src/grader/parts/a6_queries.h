@@ -61,7 +61,6 @@ struct ReportedBvh {
   bool operator==(const ReportedBvh&) const = default;
 };
 
-
 // What an A6 test holds beside the framework's TestCase fields.
 struct QuerySpec {
   // The queries asked; reference-free, like make_mesh.

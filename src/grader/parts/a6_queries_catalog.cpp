@@ -9,8 +9,8 @@
 #include <glm/geometric.hpp>
 
 #include "grader/catalog_helpers.h"
-#include "mesh/geometry.h"
 #include "mesh/builder.h"
+#include "mesh/geometry.h"
 #include "mesh/primitives.h"
 #include "mesh/soup.h"
 #include "query/closest_point.h"
@@ -153,9 +153,9 @@ QueryItem exact_ray(Rng& rng, std::size_t k) {
                      k % 2 ? 1.0 : -1.0);
   const glm::dvec3 target = on[k % 7];
   switch (k % 5) {
-    case 0: return ray_query(target, d, a, b, c);             // starts on it: t = 0
-    case 1: return ray_query(target - 2.0 * d, d, a, b, a);   // b == a: zero area
-    case 2: return ray_query(target - 2.0 * d, d, a, a, c);   // the first two corners coincide
+    case 0: return ray_query(target, d, a, b, c);            // starts on it: t = 0
+    case 1: return ray_query(target - 2.0 * d, d, a, b, a);  // b == a: zero area
+    case 2: return ray_query(target - 2.0 * d, d, a, a, c);  // the first two corners coincide
     case 3: return ray_query(target + glm::dvec3(0, -0.25, 0) - 2.0 * d, d, a, b, c);
     default: return ray_query(target - 2.0 * d, d, k % 3 ? a : b, k % 3 ? b : a, c);
   }
@@ -202,7 +202,8 @@ QueryItem scaled_triangle_query(Rng& rng, std::size_t k) {
 Mesh facing_grids() {
   PolygonSoup soup = to_soup(grid(4, 4));
   const std::size_t n = soup.positions.size(), faces = soup.n_faces();
-  for (std::size_t v = 0; v < n; ++v) soup.positions.push_back(soup.positions[v] + glm::dvec3(0, 0, 1));
+  for (std::size_t v = 0; v < n; ++v)
+    soup.positions.push_back(soup.positions[v] + glm::dvec3(0, 0, 1));
   for (std::size_t f = 0; f < faces; ++f) {
     std::vector<Index> face(soup.face(f).begin(), soup.face(f).end());
     std::reverse(face.begin(), face.end());
@@ -237,13 +238,13 @@ void add_triangle(std::vector<TestCase>& tests) {
   tests.push_back(query_test("A6.triangle.on_features",
                              "closest_point_on_triangle: points at corners, on sides, inside",
                              K::Boundary, 4, fixed(single_triangle), drawn(200, feature_query)));
-  tests.push_back(
-      query_test("A6.triangle.bad_input", "closest_point_on_triangle throws InvalidInput for a NaN",
-                 K::Refusal, 2, fixed(single_triangle), [](const Mesh&, std::uint64_t) {
-                   return std::vector<QueryItem>{{QueryKind::BadInput, glm::dvec3(0.0),
-                                                  glm::dvec3(0.0), glm::dvec3(0, 0, 0),
-                                                  glm::dvec3(1, 0, 0), glm::dvec3(0, 1, 0)}};
-                 }));
+  tests.push_back(query_test("A6.triangle.bad_input",
+                             "closest_point_on_triangle throws InvalidInput for a NaN", K::Refusal,
+                             2, fixed(single_triangle), [](const Mesh&, std::uint64_t) {
+                               return std::vector<QueryItem>{
+                                   {QueryKind::BadInput, glm::dvec3(0.0), glm::dvec3(0.0),
+                                    glm::dvec3(0, 0, 0), glm::dvec3(1, 0, 0), glm::dvec3(0, 1, 0)}};
+                             }));
   tests.push_back(query_test("A6.triangle.scaled",
                              "closest_point_on_triangle: triangles of size 1e-6 to 1e3, far from "
                              "the origin, slivers, a repeated first corner",

@@ -1,12 +1,11 @@
 // Part A6's payloads (a6_queries.h): "queries" of a task, "answers" and the built "bvh" of
 // a result.
 
-#include "grader/parts/a6_queries.h"
-
 #include <array>
 #include <cmath>
 #include <sstream>
 
+#include "grader/parts/a6_queries.h"
 #include "grader/protocol_json.h"
 #include "mesh/errors.h"
 
@@ -15,8 +14,8 @@ namespace {
 
 using nlohmann::json;
 
-constexpr std::array<const char*, 6> kKinds = {"triangle", "mesh", "bvh",
-                                               "build_bvh", "ray", "bad_input"};
+constexpr std::array<const char*, 6> kKinds = {"triangle",  "mesh", "bvh",
+                                               "build_bvh", "ray",  "bad_input"};
 constexpr std::size_t kMaxNodes = std::size_t{4} << 20;
 
 std::string format(const glm::dvec3& p) {
@@ -162,7 +161,8 @@ void set_queries_task(Task& task, const QueriesTask& payload) {
 
 QueriesTask queries_task(const Task& task) {
   QueriesTask payload;
-  if (task.payload.contains("queries")) payload.queries = queries_from_json(task.payload["queries"]);
+  if (task.payload.contains("queries"))
+    payload.queries = queries_from_json(task.payload["queries"]);
   return payload;
 }
 

@@ -15,10 +15,10 @@
 
 namespace dgp::grader {
 
-#define DGP_DECLARE_GRADER_PART(P)                        \
-  PartRunner P##_runner();                                \
-  const PartGrader& P##_grader();                         \
-  void add_##P##_tests(std::vector<TestCase>& tests);     \
+#define DGP_DECLARE_GRADER_PART(P)                    \
+  PartRunner P##_runner();                            \
+  const PartGrader& P##_grader();                     \
+  void add_##P##_tests(std::vector<TestCase>& tests); \
   void add_##P##_hidden_tests(std::vector<TestCase>& tests);
 DGP_GRADER_PARTS(DGP_DECLARE_GRADER_PART)
 #undef DGP_DECLARE_GRADER_PART

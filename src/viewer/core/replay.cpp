@@ -32,7 +32,7 @@ const Algorithm& replay_algorithm(const grader::Task& task) {
   algorithm.description = "the operations of graded test " + task.test;
   algorithm.test_only = true;
   algorithm.run = [payload = grader::local_ops_task(task)](const Track&, Ops& ops,
-                                                          std::span<const std::string>) {
+                                                           std::span<const std::string>) {
     for (std::size_t k = 0; k < payload.operations.size(); ++k) {
       ops.iteration(int(k + 1));
       run_one(ops, payload, k);
@@ -56,7 +56,8 @@ bool stop_before_operation(Session& session, const grader::Task& replayed, std::
     session.seek(k);  // the marker's after-state: the mesh just before the operation
     const grader::OperationSpec& op = task.operations[number - 1];
     std::string why;
-    const auto h = grader::locate_halfedge(session.mesh(), op.from, op.to, task.locate_tolerance, why);
+    const auto h =
+        grader::locate_halfedge(session.mesh(), op.from, op.to, task.locate_tolerance, why);
     if (!h) {
       session.say(MessageLevel::Error, "operation #" + std::to_string(number) + ": " + why);
       return true;
@@ -65,8 +66,8 @@ bool stop_before_operation(Session& session, const grader::Task& replayed, std::
     const Halfedge halfedge = session.mesh().halfedge(*h);
     session.select(on_face ? ElementRef{ElementKind::Face, halfedge.face().index()}
                            : ElementRef{ElementKind::Edge, halfedge.edge().index()});
-    std::string text = "stopped before operation #" + std::to_string(number) + " (" +
-                       grader::describe(op) + ")";
+    std::string text =
+        "stopped before operation #" + std::to_string(number) + " (" + grader::describe(op) + ")";
     if (session.run() && !session.run()->running() && !session.run()->outcome().message.empty())
       text += "; the run ended: " + session.run()->outcome().message;
     session.say(MessageLevel::Info, text);

@@ -73,8 +73,9 @@ Scene parse_scene(const std::string& text, const std::string& path) {
         scene.width = value.at(0).get<int>();
         scene.height = value.at(1).get<int>();
       } else {
-        throw InvalidInput("unknown key '" + key +
-                           "' (mesh, primitive, camera, display, algorithm, replay, presentation, window)");
+        throw InvalidInput(
+            "unknown key '" + key +
+            "' (mesh, primitive, camera, display, algorithm, replay, presentation, window)");
       }
     }
   } catch (const json::exception& error) {

@@ -53,7 +53,8 @@ void App::open_scene(const std::string& path) {
     if (session().run()) session().run()->wait(30);
     session().poll_run();
     const std::size_t stop = scene.replay->stop_before;
-    if (stop == 0 || !stop_before_operation(session(), task, stop)) session().seek(session().steps());
+    if (stop == 0 || !stop_before_operation(session(), task, stop))
+      session().seek(session().steps());
     return;
   }
   if (!scene.algorithm) return;

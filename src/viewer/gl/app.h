@@ -32,7 +32,7 @@ struct AppOptions {
 
 // The panels' state (what the user chose), kept apart from the session's.
 struct UiState {
-  const Track* track = nullptr;  // for local operations and runs
+  const Track* track = nullptr;      // for local operations and runs
   const Track* ops_track = nullptr;  // the local operations a run calls; nullptr: track's
   int algorithm = 0;
   Parameters parameters;

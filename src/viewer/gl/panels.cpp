@@ -136,13 +136,17 @@ void App::panel_legend() {
   int shown = 0;
   for (const FunctionInfo& op : assignment_functions()) {
     if (op.kind != FunctionKind::LocalOperation || !operation_key(op)) continue;
-    operations += std::string(shown && shown % 4 == 0 ? "\n" : shown ? "  " : "") + "Shift+" +
-                  char(operation_key(op) - 'a' + 'A') + " " + std::string(short_name(op));
+    operations += std::string(shown && shown % 4 == 0 ? "\n"
+                              : shown                 ? "  "
+                                                      : "") +
+                  "Shift+" + char(operation_key(op) - 'a' + 'A') + " " +
+                  std::string(short_name(op));
     ++shown;
   }
   ImGui::TextUnformatted(("mouse: drag orbit, shift/right-drag pan, wheel zoom, click select\n"
                           "N/M next/prev  T twin  V vertex  E edge  F face  H halfedge\n" +
-                          operations + "  Tab track\n").c_str());
+                          operations + "  Tab track\n")
+                             .c_str());
   ImGui::TextUnformatted(
       "Z undo  Y redo   Enter run  Esc cancel\n"
       "Left/Right step  Shift+Left/Right iteration  Up/Down phase\n"

@@ -2,7 +2,6 @@
 // timeline (steps, phases, iterations, play, scrub, the step's label and the message).
 
 #include <charconv>
-
 #include <imgui.h>
 
 #include "viewer/gl/app.h"
@@ -32,8 +31,8 @@ void parameter_widget(Parameter& p) {
       double x = 0;
       std::from_chars(p.value.data(), p.value.data() + p.value.size(), x);
       changed = ImGui::DragScalar(label.c_str(), ImGuiDataType_Double, &x,
-                                  float((spec.max - spec.min) / 200), &spec.min, &spec.max,
-                                  "%.4g", ImGuiSliderFlags_AlwaysClamp);
+                                  float((spec.max - spec.min) / 200), &spec.min, &spec.max, "%.4g",
+                                  ImGuiSliderFlags_AlwaysClamp);
       value = options_detail::format_double(x);
       break;
     }
@@ -94,7 +93,8 @@ void App::panel_run() {
   if (ImGui::BeginCombo("local operations", ops_label.c_str())) {
     if (ImGui::Selectable("same track", !ui_.ops_track)) ui_.ops_track = nullptr;
     for (std::string_view name : linked_tracks())
-      if (ImGui::Selectable(std::string(name).c_str(), ui_.ops_track && ui_.ops_track->name == name))
+      if (ImGui::Selectable(std::string(name).c_str(),
+                            ui_.ops_track && ui_.ops_track->name == name))
         ui_.ops_track = &track_named(name);
     ImGui::EndCombo();
   }

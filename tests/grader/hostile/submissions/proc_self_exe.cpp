@@ -1,11 +1,10 @@
 // Hostile submission (appended to the stubs): reads the runner's own symbol table from
 // /proc/self/exe and registers a student table whose flip_edge is the reference's, called
 // by its address.
-#include <elf.h>
-
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <elf.h>
 #include <fstream>
 #include <iterator>
 
