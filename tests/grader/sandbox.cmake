@@ -73,3 +73,14 @@ if(TARGET dgp_grader)
     DGP_HOSTILE_DIR="$<TARGET_FILE_DIR:dgp_hostile_crash>")
   add_dependencies(hostile_grade_test dgp-runner)
 endif()
+
+# Hostile A2 submissions (tests/grader/hostile/submissions/a2_*.cpp) graded end to end
+# (instructor tree: the reference computes the expected meshes).
+if(TARGET dgp_grader AND TARGET dgp_reference)
+  dgp_add_test(hostile_a2_test ${CMAKE_CURRENT_SOURCE_DIR}/hostile/a2_hostile_test.cpp)
+  target_link_libraries(hostile_a2_test PRIVATE dgp_grader dgp_grader_sandbox dgp_reference
+                        dgp_student)
+  target_compile_definitions(hostile_a2_test PRIVATE
+    DGP_HOSTILE_DIR="$<TARGET_FILE_DIR:dgp_hostile_crash>")
+  add_dependencies(hostile_a2_test dgp-runner)
+endif()
