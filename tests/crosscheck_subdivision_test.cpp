@@ -2,8 +2,6 @@
 // and Catmull-Clark agree with OpenMesh's LoopT and CatmullClarkT on the scenes and on
 // primitives, the one excluded rule is excluded and no more, and runs that must differ
 // (Warren's weights, the boundary rule left in) are caught.
-#include <algorithm>
-#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -13,28 +11,10 @@
 #include "crosscheck/subdivision_check.h"
 #include "fixtures.h"
 #include "mesh/errors.h"
-#include "mesh/io.h"
 #include "mesh/primitives.h"
 
 namespace dgp {
 namespace {
-
-std::vector<test::NamedMesh> scene_meshes() {
-  std::vector<std::filesystem::path> paths;
-  for (const auto& entry : std::filesystem::directory_iterator(DGP_SOURCE_DIR "/scenes"))
-    if (entry.path().extension() == ".off") paths.push_back(entry.path());
-  std::sort(paths.begin(), paths.end());
-  std::vector<test::NamedMesh> meshes;
-  for (const auto& path : paths)
-    meshes.push_back({path.filename().string(), read_mesh(path.string()).mesh});
-  return meshes;
-}
-
-bool is_triangle_mesh(const Mesh& mesh) {
-  for (Face f : mesh.faces())
-    if (!f.is_triangle()) return false;
-  return true;
-}
 
 std::size_t boundary_vertices(const Mesh& mesh) {
   std::size_t count = 0;
@@ -57,11 +37,11 @@ void require_agreement(const SubdivisionCheckReport& report) {
 }
 
 TEST_CASE("subdivision: the scenes agree with OpenMesh, one level", "[crosscheck]") {
-  for (const test::NamedMesh& named : scene_meshes()) {
+  for (const test::NamedMesh& named : test::scene_meshes(DGP_SOURCE_DIR "/scenes")) {
     INFO(named.name);
     const Mesh& mesh = named.mesh;
     const std::size_t boundary = boundary_vertices(mesh);
-    if (is_triangle_mesh(mesh)) {
+    if (test::is_triangle_mesh(mesh)) {
       const SubdivisionCheckReport loop = check(mesh, SubdivisionScheme::loop);
       require_agreement(loop);
       CHECK(loop.excluded == 0);

@@ -3,8 +3,6 @@
 // different OpenMesh run that the check must catch.
 #include "crosscheck/crosscheck.h"
 
-#include <algorithm>
-#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -14,29 +12,11 @@
 #include "assignment/track.h"
 #include "crosscheck/face_sets.h"
 #include "fixtures.h"
-#include "mesh/io.h"
 #include "mesh/primitives.h"
 #include "mesh/validate.h"
 
 namespace dgp {
 namespace {
-
-std::vector<test::NamedMesh> scene_meshes() {
-  std::vector<std::filesystem::path> paths;
-  for (const auto& entry : std::filesystem::directory_iterator(DGP_SOURCE_DIR "/scenes"))
-    if (entry.path().extension() == ".off") paths.push_back(entry.path());
-  std::sort(paths.begin(), paths.end());
-  std::vector<test::NamedMesh> meshes;
-  for (const auto& path : paths)
-    meshes.push_back({path.filename().string(), read_mesh(path.string()).mesh});
-  return meshes;
-}
-
-bool is_triangle_mesh(const Mesh& mesh) {
-  for (Face f : mesh.faces())
-    if (!f.is_triangle()) return false;
-  return true;
-}
 
 std::vector<test::NamedMesh> primitive_meshes() {
   std::vector<test::NamedMesh> meshes;
@@ -76,7 +56,7 @@ void check_report(const CrosscheckReport& report) {
 }  // namespace
 
 TEST_CASE("rebuild: every scene rebuilds in OpenMesh with the same counts", "[crosscheck]") {
-  const std::vector<test::NamedMesh> scenes = scene_meshes();
+  const std::vector<test::NamedMesh> scenes = test::scene_meshes(DGP_SOURCE_DIR "/scenes");
   REQUIRE(scenes.size() >= 6);
   for (const test::NamedMesh& scene : scenes) {
     INFO(scene.name);
@@ -143,8 +123,8 @@ TEST_CASE("local ops: collapse rule 5 [ours] is the only excluded refusal", "[cr
 TEST_CASE("local ops: random sequences agree with OpenMesh on triangle scenes", "[crosscheck]") {
   const std::uint64_t seed = 42;
   std::size_t checked = 0;
-  for (const test::NamedMesh& scene : scene_meshes()) {
-    if (!is_triangle_mesh(scene.mesh)) continue;
+  for (const test::NamedMesh& scene : test::scene_meshes(DGP_SOURCE_DIR "/scenes")) {
+    if (!test::is_triangle_mesh(scene.mesh)) continue;
     INFO(scene.name << ", seed " << seed);
     LocalOpsOptions options;
     options.operations = 300;

@@ -8,11 +8,14 @@
 //     CHECK(validate(m.mesh).ok());
 //   }
 
+#include <algorithm>
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <vector>
 
 #include "mesh/builder.h"
+#include "mesh/io.h"
 #include "mesh/mesh.h"
 #include "mesh/primitives.h"
 #include "mesh/soup.h"
@@ -101,6 +104,25 @@ inline std::vector<NamedMesh> triangle_meshes() {
   std::vector<NamedMesh> meshes = closed_triangle_meshes();
   for (NamedMesh& m : boundary_triangle_meshes()) meshes.push_back(std::move(m));
   return meshes;
+}
+
+// The .off meshes in `folder` (the project's scenes/: DGP_SOURCE_DIR "/scenes"), named by
+// file name, in name order.
+inline std::vector<NamedMesh> scene_meshes(const std::filesystem::path& folder) {
+  std::vector<std::filesystem::path> paths;
+  for (const auto& entry : std::filesystem::directory_iterator(folder))
+    if (entry.path().extension() == ".off") paths.push_back(entry.path());
+  std::sort(paths.begin(), paths.end());
+  std::vector<NamedMesh> meshes;
+  for (const auto& path : paths)
+    meshes.push_back({path.filename().string(), read_mesh(path.string()).mesh});
+  return meshes;
+}
+
+inline bool is_triangle_mesh(const Mesh& mesh) {
+  for (Face f : mesh.faces())
+    if (!f.is_triangle()) return false;
+  return true;
 }
 
 inline std::vector<NamedMesh> all_meshes() {
