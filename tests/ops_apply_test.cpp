@@ -68,7 +68,9 @@ TEST_CASE("apply runs each local operation as its typed call does", "[ops][funct
       CHECK(journal.size() == (got ? 1u : 0u));
       if (got) {
         ++applied;
-        CHECK_THAT(journal.step(1)->label, Catch::EndsWith(element_name(kind, i) + " (test)"));
+        // Named as the CLI names it: "collapse_face f3", not "collapse f3" (collapse_edge's).
+        CHECK(journal.step(1)->label ==
+              std::string(short_name(info)) + " " + element_name(kind, i) + " (test)");
       }
     }
     INFO(info.name);

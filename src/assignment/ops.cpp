@@ -178,11 +178,29 @@ Ops::~Ops() {
   if (recorder_) mesh_.set_observer(recorder_->forward());
 }
 
+namespace {
+// The short name of the list's `member` ("flip" for flip_edge, collapse_face stays
+// collapse_face), as the CLI spells it; looked up once.
+template <auto member>
+std::string_view verb_of() {
+  static const std::string_view verb = short_name(assignment_function(function_name<member>));
+  return verb;
+}
+}  // namespace
+
 // The name, result and element types come from the list (track.h) and the member's type.
 template <auto member, class Element>
 auto Ops::call(Element element, std::string_view why) {
   using Result = typename decltype((track_->*member)(mesh_, element))::value_type;
-  return run<Result>(function_name<member>, element, why, track_->*member);
+  return run<Result>(function_name<member>, verb_of<member>(), element, why, track_->*member);
+}
+
+std::string Ops::step_label(std::string_view verb, std::string_view target, std::string_view why) {
+  std::string text;
+  text.reserve(verb.size() + target.size() + (why.empty() ? 1 : why.size() + 4));
+  text.append(verb).append(" ").append(target);
+  if (!why.empty()) text.append(" (").append(why).append(")");
+  return text;
 }
 
 std::optional<Edge> Ops::flip(Edge e, std::string_view why) {
@@ -246,8 +264,8 @@ std::optional<ElementRef> Ops::apply(std::string_view function, ElementRef targe
 }
 
 template <class Result, class Element, class Function>
-std::optional<Result> Ops::run(const char* name, Element element, std::string_view why,
-                               Function function) {
+std::optional<Result> Ops::run(const char* name, std::string_view verb, Element element,
+                               std::string_view why, Function function) {
   // Strings are built only where they are used (a journal step, a message): an operation
   // itself costs a few hundred nanoseconds, and every allocation shows next to it.
   // Unchecked with no journal, the name shows only in a cancellation or budget message.
@@ -255,21 +273,18 @@ std::optional<Result> Ops::run(const char* name, Element element, std::string_vi
       options_.checked || options_.journal || options_.cancel || operations_ >= options_.budget;
   const std::string target = named ? name_of(mesh_, element) : std::string();
   before_operation(name, target);
-  auto label = [&] {
-    const std::string_view verb(name, std::string_view(name).find('_'));  // "flip_edge" -> "flip"
-    std::string text;
-    text.reserve(verb.size() + target.size() + (why.empty() ? 1 : why.size() + 4));
-    text.append(verb).append(" ").append(target);
-    if (!why.empty()) text.append(" (").append(why).append(")");
-    return text;
+  auto label = [&] { return step_label(verb, target, why); };
+  // "op #3 split_edge(e5)", for messages.
+  auto op = [&] {
+    return "op #" + std::to_string(operations_) + " " + name + "(" +
+           (named ? target : name_of(mesh_, element)) + ")";
   };
   std::optional<Result> result;
   try {
     result = function(mesh_, element);
   } catch (const std::exception& error) {
     if (recorder_) recorder_->stop();
-    fail(label(), "op #" + std::to_string(operations_) + " " + name + "(" + target +
-                      ") threw: " + error.what());
+    fail(label(), op() + " threw: " + error.what());
     throw;
   }
   if (recorder_) recorder_->stop();
@@ -278,18 +293,15 @@ std::optional<Result> Ops::run(const char* name, Element element, std::string_vi
     if (!options_.checked) return result;
     const auto changed = recorder_->changed();
     if (!changed.empty()) {
-      const std::string message = "op #" + std::to_string(operations_) + " " + name + "(" + target +
-                                  ") refused but changed " +
-                                  element_name(changed[0].kind, changed[0].index);
+      const std::string message =
+          op() + " refused but changed " + element_name(changed[0].kind, changed[0].index);
       fail(label() + " refused", message);
       throw OpsStopped(OpsStopped::Reason::InvariantBroken, message, changed);
     }
     return result;
   }
   if (result->mesh() != &mesh_ || result->index() >= mesh_.slots(Result::kind)) {
-    const std::string message = "op #" + std::to_string(operations_) + " " + name + "(" +
-                                (named ? target : name_of(mesh_, element)) +
-                                ") returned a null handle or a handle of another mesh";
+    const std::string message = op() + " returned a null handle or a handle of another mesh";
     fail(label(), message);
     throw OpsStopped(OpsStopped::Reason::BadResult, message);
   }
@@ -303,16 +315,31 @@ std::optional<Result> Ops::run(const char* name, Element element, std::string_vi
   return result;
 }
 
+template <class What>
+void Ops::stop_before(const What& what, bool spends) const {
+  if (cancelled()) throw OpsStopped(OpsStopped::Reason::Cancelled, "cancelled before " + what());
+  if (spends && operations_ + moves_ >= options_.budget)
+    throw OpsStopped(OpsStopped::Reason::BudgetExhausted,
+                     "budget of " + std::to_string(options_.budget) +
+                         " (operations and moves) exhausted before " + what());
+}
+
+void Ops::stop_broken(const ValidationReport& report, const std::string& what,
+                      const std::string& label, StepKind kind) {
+  const Violation& first = report.violations.front();
+  const std::string message = what + " broke " + invariant_name(first.invariant) + " at " +
+                              element_name(first.kind, first.index) + ": " + first.explanation;
+  std::vector<ElementRef> culprits;
+  for (const Violation& v : report.violations) culprits.push_back({v.kind, v.index});
+  fail(label, message, kind);
+  throw OpsStopped(OpsStopped::Reason::InvariantBroken, message, culprits);
+}
+
 void Ops::before_operation(const char* name, const std::string& target) {
   close_direct_writes();  // their own step, even when this operation is stopped
-  if (options_.cancel && options_.cancel->load())
-    throw OpsStopped(OpsStopped::Reason::Cancelled, "cancelled before op #" +
-                                                        std::to_string(operations_ + 1) + " " +
-                                                        name + "(" + target + ")");
-  if (operations_ + moves_ >= options_.budget)
-    throw OpsStopped(OpsStopped::Reason::BudgetExhausted,
-                     "operation budget of " + std::to_string(options_.budget) +
-                         " exhausted before " + name + "(" + target + ")");
+  stop_before(
+      [&] { return "op #" + std::to_string(operations_ + 1) + " " + name + "(" + target + ")"; },
+      true);
   ++operations_;
   if (recorder_) recorder_->start();
 }
@@ -323,25 +350,19 @@ void Ops::after_operation(const std::string& call, const std::string& label,
   StepStatus status = StepStatus::Unchecked;
   if (options_.checked) {
     const ValidationReport report = validate_local(mesh_, recorder_->region());
-    if (!report.ok()) {
-      const Violation& first = report.violations.front();
-      const std::string message = "op #" + std::to_string(operations_) + " " + call + " broke " +
-                                  invariant_name(first.invariant) + " at " +
-                                  element_name(first.kind, first.index) + ": " + first.explanation;
-      std::vector<ElementRef> culprits;
-      for (const Violation& v : report.violations) culprits.push_back({v.kind, v.index});
-      fail(label, message);
-      throw OpsStopped(OpsStopped::Reason::InvariantBroken, message, culprits);
-    }
+    if (!report.ok())
+      stop_broken(report, "op #" + std::to_string(operations_) + " " + call, label,
+                  StepKind::Operation);
     status = StepStatus::Valid;
   }
   if (options_.journal)
     options_.journal->commit(label, StepKind::Operation, std::move(focus), status);
 }
 
-void Ops::fail(const std::string& label, const std::string& message) {
+// Journals what a stopped call changed as an Invalid step (nothing when it changed nothing).
+void Ops::fail(const std::string& label, const std::string& message, StepKind kind) {
   if (options_.journal && options_.journal->has_pending_changes())
-    options_.journal->commit(label, StepKind::Operation, {}, StepStatus::Invalid, message);
+    options_.journal->commit(label, kind, {}, StepStatus::Invalid, message);
 }
 
 // --- for algorithms: placement and direct writes ---
@@ -354,18 +375,14 @@ std::optional<Vertex> Ops::collapse(Edge e, const glm::dvec3& position, std::str
     if (survivor) survivor->set_position(position);
     return survivor;
   };
-  return run<Vertex>("collapse_edge", e, why, collapse_and_place);
+  return run<Vertex>(function_name<&Track::collapse_edge>, verb_of<&Track::collapse_edge>(), e, why,
+                     collapse_and_place);
 }
 
 bool Ops::cancelled() const { return options_.cancel && options_.cancel->load(); }
 
 void Ops::move(Vertex v, const glm::dvec3& p) {
-  if (cancelled())
-    throw OpsStopped(OpsStopped::Reason::Cancelled, "cancelled before moving " + name_of(mesh_, v));
-  if (operations_ + moves_ >= options_.budget)
-    throw OpsStopped(OpsStopped::Reason::BudgetExhausted,
-                     "budget of " + std::to_string(options_.budget) +
-                         " (operations and moves) exhausted before moving " + name_of(mesh_, v));
+  stop_before([&] { return "moving " + name_of(mesh_, v); }, true);
   if (options_.checked) {
     if (v.mesh() != &mesh_)
       throw InvalidHandle("Ops::move: " + to_string(v) + " belongs to another mesh");
@@ -433,18 +450,11 @@ void Ops::close_step(std::string label, std::vector<ElementRef> focus) {
   if (recorder_) {
     const ValidationReport report = recorder_->check_direct_writes();
     if (!report.ok()) {
-      const Violation& first = report.violations.front();
-      const std::string message = "step \"" + label + "\" (direct writes after op #" +
-                                  std::to_string(operations_) + ") broke " +
-                                  invariant_name(first.invariant) + " at " +
-                                  element_name(first.kind, first.index) + ": " + first.explanation;
-      std::vector<ElementRef> culprits;
-      for (const Violation& v : report.violations) culprits.push_back({v.kind, v.index});
-      if (options_.journal)
-        options_.journal->commit(std::move(label), StepKind::Explicit, {}, StepStatus::Invalid,
-                                 message);
       moved_count_ = 0;
-      throw OpsStopped(OpsStopped::Reason::InvariantBroken, message, culprits);
+      stop_broken(
+          report,
+          "step \"" + label + "\" (direct writes after op #" + std::to_string(operations_) + ")",
+          label, StepKind::Explicit);
     }
     status = StepStatus::Valid;
   }
@@ -461,16 +471,13 @@ void Ops::step(std::string label, std::vector<ElementRef> focus) {
 
 void Ops::phase(std::string label) {
   close_direct_writes();
-  if (cancelled())
-    throw OpsStopped(OpsStopped::Reason::Cancelled, "cancelled before phase \"" + label + "\"");
+  stop_before([&] { return "phase \"" + label + "\""; }, false);
   if (options_.journal) options_.journal->commit(std::move(label), StepKind::Phase);
 }
 
 void Ops::iteration(int i) {
   close_direct_writes();
-  if (cancelled())
-    throw OpsStopped(OpsStopped::Reason::Cancelled,
-                     "cancelled before iteration " + std::to_string(i));
+  stop_before([&] { return "iteration " + std::to_string(i); }, false);
   if (options_.journal)
     options_.journal->commit("iteration " + std::to_string(i), StepKind::Iteration);
 }

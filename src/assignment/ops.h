@@ -37,6 +37,8 @@
 
 namespace dgp {
 
+struct ValidationReport;
+
 struct OpsOptions {
   // The local operations' track (flip, split, ...), nullptr: default_track(). Not the
   // algorithm's: whoever runs an algorithm picks its function from its own Track.
@@ -139,17 +141,29 @@ class Ops {
  private:
   class Recorder;  // observer that collects touched records and forwards to the journal
   template <class Result, class Element, class Function>
-  std::optional<Result> run(const char* name, Element element, std::string_view why,
-                            Function function);
+  std::optional<Result> run(const char* name, std::string_view verb, Element element,
+                            std::string_view why, Function function);
   template <auto member, class Element>
   auto call(Element element, std::string_view why);  // run() on the track's `member`
+  // A step's label: "split e312 (len 1.41 > 1.33)"; `verb` is the operation's short name.
+  static std::string step_label(std::string_view verb, std::string_view target,
+                                std::string_view why);
   template <auto member>
   void apply_if_named(std::string_view function, ElementRef target, std::string_view why,
                       std::optional<ElementRef>& result);
   void before_operation(const char* name, const std::string& target);
   void after_operation(const std::string& call, const std::string& label,
                        std::vector<ElementRef> focus);
-  void fail(const std::string& label, const std::string& message);
+  void fail(const std::string& label, const std::string& message,
+            StepKind kind = StepKind::Operation);
+  // Stops before `what()` ("op #3 split_edge(e5)", "moving v2"): OpsStopped(Cancelled) when
+  // cancelled, OpsStopped(BudgetExhausted) when `spends` one unit the budget no longer has.
+  template <class What>
+  void stop_before(const What& what, bool spends) const;
+  // Stops at the first violation of `report`: "<what> broke <invariant> at <element>: ...",
+  // journaled as an Invalid step `label` of `kind`. \throw OpsStopped(InvariantBroken).
+  [[noreturn]] void stop_broken(const ValidationReport& report, const std::string& what,
+                                const std::string& label, StepKind kind);
 
   // Direct writes (see the top of this file).
   bool cancelled() const;

@@ -18,12 +18,6 @@ void require_live(const Mesh& mesh, H x, const char* call) {
   mesh.check(x, H::kind, call);
 }
 
-std::string label(const char* verb, const std::string& target, std::string_view why) {
-  std::string text = std::string(verb) + " " + target;
-  if (!why.empty()) text.append(" (").append(why).append(")");
-  return text;
-}
-
 // h = a->b keeps its origin and becomes a->m; the new edge m->b follows it on h's side and
 // b->m precedes t (now m->a) on t's side.
 Vertex insert_midpoint(Mesh& mesh, Edge e) {
@@ -89,7 +83,7 @@ Vertex Ops::insert_vertex(Edge e, std::string_view why) {
   before_operation("insert_vertex", target);
   const Vertex m = insert_midpoint(mesh_, e);
   if (options_.checked || options_.journal)
-    after_operation("insert_vertex(" + target + ")", label("insert", target, why),
+    after_operation("insert_vertex(" + target + ")", step_label("insert", target, why),
                     {{ElementKind::Edge, e.index()}, {ElementKind::Vertex, m.index()}});
   return m;
 }
@@ -106,7 +100,7 @@ Vertex Ops::quadrangulate(Face f, std::string_view why) {
   thread_local std::vector<Halfedge> corners;  // reused: no allocation per face
   const Vertex z = quadrangulate_face(mesh_, f, corners);
   if (options_.checked || options_.journal)
-    after_operation("quadrangulate(" + target + ")", label("quadrangulate", target, why),
+    after_operation("quadrangulate(" + target + ")", step_label("quadrangulate", target, why),
                     {{ElementKind::Face, f.index()}, {ElementKind::Vertex, z.index()}});
   return z;
 }
