@@ -46,10 +46,15 @@ std::string algorithm_names() {
   return names;
 }
 
+const FunctionInfo* find_algorithm(std::string_view name) {
+  for (const FunctionInfo& info : assignment_functions())
+    if (info.kind == FunctionKind::Algorithm && info.name == name) return &info;
+  return nullptr;
+}
+
 // \throw InvalidInput for a name that is not an algorithm, naming the algorithms.
 const FunctionInfo& algorithm(std::string_view name) {
-  for (const FunctionInfo& info : assignment_functions())
-    if (info.kind == FunctionKind::Algorithm && info.name == name) return info;
+  if (const FunctionInfo* info = find_algorithm(name)) return *info;
   std::string message = "unknown algorithm '" + std::string(name) + "'";
   for (const FunctionInfo& info : assignment_functions())
     if (info.name == name)
@@ -219,6 +224,23 @@ void add_common_options(CLI::App* sub, RunArgs& args) {
                 "validate the neighbourhood after every local operation");
 }
 
+// `dgp run NAME --help`: NAME's options (its schema) first, then the command's own help.
+class RunHelp final : public CLI::Formatter {
+ public:
+  explicit RunHelp(std::shared_ptr<const RunArgs> args) : args_(std::move(args)) {}
+  std::string make_help(const CLI::App* app, std::string name,
+                        CLI::AppFormatMode mode) const override {
+    std::string help = CLI::Formatter::make_help(app, std::move(name), mode);
+    if (const FunctionInfo* info = find_algorithm(args_->name))
+      help = "Options of " + args_->name + " (--set key=value):\n" +
+             describe_options(*info, args_->name) + "\n" + help;
+    return help;
+  }
+
+ private:
+  std::shared_ptr<const RunArgs> args_;
+};
+
 const char* kExitStatus =
     "Exit status: 0 done and valid; 1 stopped, the result is invalid or a function is not\n"
     "implemented (OUT not written); 2 bad input or usage (unknown name, a bad --set, a mesh\n"
@@ -232,19 +254,20 @@ Command add_run_command(CLI::App& app) {
   sub->add_option("NAME", args->name, "the algorithm: " + algorithm_names())->required();
   add_common_options(sub, *args);
   sub->footer(std::string());  // not the top level's, which the subcommand inherits
+  // A known NAME's options go first (RunHelp); without NAME every algorithm's are listed.
+  sub->formatter(std::make_shared<RunHelp>(args));
   sub->footer([args] {
     std::string text;
     if (args->name.empty()) {
-      text = all_algorithms_help();
-    } else {
+      text = all_algorithms_help() + "\n";
+    } else if (!find_algorithm(args->name)) {
       try {
-        text = "Options of " + args->name + " (--set key=value):\n" +
-               describe_options(algorithm(args->name), args->name);
+        algorithm(args->name);
       } catch (const InvalidInput& error) {
-        text = std::string(error.what()) + "\n\n" + all_algorithms_help();
+        text = std::string(error.what()) + "\n\n" + all_algorithms_help() + "\n";
       }
     }
-    return text + "\n" + kExitStatus;
+    return text + kExitStatus;
   });
   return {sub, [args] { return run_checked(*args); }};
 }

@@ -219,8 +219,9 @@ dgp_cli_test("help run lists every algorithm's options" CODE 0 ARGS run --help
              STDOUT "Usage: .*dgp run.*linear_subdivide \\(handout A2 §2\\).*loop_subdivide.*
  +weights=warren[|]loop +vertex weights[^
 ]*\\(default warren\\)")
-dgp_cli_test("help run NAME lists its options" CODE 0 ARGS run loop_subdivide --help
-             STDOUT "Options of loop_subdivide.*levels=1[.][.]6 +how many times to subdivide \\(default 1\\).*fixed_boundary=true[|]false"
+# NAME's own options first, before the command's usage and common options.
+dgp_cli_test("help run NAME lists its options first" CODE 0 ARGS run loop_subdivide --help
+             STDOUT "^Options of loop_subdivide.*levels=1[.][.]6 +how many times to subdivide \\(default 1\\).*fixed_boundary=true[|]false.*Usage: .*dgp run.*--checked"
              NOT_STDOUT "catmull_clark_subdivide \\(handout")
 dgp_cli_test("help run unknown NAME" CODE 0 ARGS run loopy --help
              STDOUT "unknown algorithm 'loopy'.*Algorithms and their options")
