@@ -2,6 +2,7 @@
 // refuses every write to it, through a handle of a const Mesh& included, naming the call
 // and leaving the mesh as it was; the grader's runner freezes the mesh around the
 // student's queries. An unchecked build does not look (the check compiles away).
+#include <utility>
 #include <vector>
 
 #include <catch2/catch.hpp>
@@ -88,7 +89,11 @@ TEST_CASE("every write to a frozen mesh throws naming its call, and changes noth
   refused([&] { mesh.garbage_collection(); }, "Mesh::garbage_collection");
   refused([&] { mesh.reserve(100, 100, 100); }, "Mesh::reserve");
   const Mesh other = icosphere(0);
-  refused([&] { mesh = other; }, "Mesh::operator=");  // (a move assignment is not checked)
+  refused([&] { mesh = other; }, "Mesh::operator=");
+  refused([&] { mesh = icosphere(0); }, "Mesh::operator=");  // a move assignment
+  Mesh outside = icosphere(0);
+  refused([&] { std::swap(mesh, outside); }, "Mesh::operator=");
+  CHECK(validate(outside).ok());
   CHECK(raw(mesh) == before);
   CHECK(validate(mesh).ok());
 }
@@ -104,6 +109,14 @@ TEST_CASE("freezing nests, and belongs to the object, not to its copies", "[free
     CHECK_NOTHROW(copy.vertex(0).set_position({1, 2, 3}));
     Mesh moved = std::move(copy);
     CHECK_FALSE(moved.is_frozen());
+    // Moving from a frozen mesh copies it: it must not change.
+    const std::size_t vertices = mesh.n_vertices();
+    Mesh taken = std::move(mesh);
+    CHECK(mesh.n_vertices() == vertices);
+    CHECK(taken.n_vertices() == vertices);
+    CHECK_FALSE(taken.is_frozen());
+    moved = std::move(mesh);
+    CHECK(mesh.n_vertices() == vertices);
   }
   CHECK_FALSE(mesh.is_frozen());
 }

@@ -209,3 +209,64 @@ TEST_CASE("garbage collection is a recorded step, undone and redone", "[journal]
     }
   }
 }
+
+TEST_CASE("assigning a whole mesh is a recorded step, undone and redone", "[journal][assign]") {
+  // The observer belongs to the Mesh object: assignment keeps it and is told, so a result
+  // assigned over an observed mesh is journaled like any write.
+  Mesh m = grid_mesh(3, 3);
+  std::vector<State> states{state_of(m)};
+  Journal journal(m);
+  m.vertex(5).set_position({0.5, 0.5, 0.5});  // left pending: committed before the assignment
+  states.push_back(state_of(m));
+  m = grid_mesh(2, 5);  // a move assignment, to other sizes
+  states.push_back(state_of(m));
+  const Mesh larger = grid_mesh(5, 4);
+  m = larger;  // a copy assignment
+  states.push_back(state_of(m));
+  Mesh other = grid_mesh(1, 1);
+  const State other_before = state_of(other);
+  std::swap(m, other);
+  states.push_back(state_of(m));
+  CHECK(state_of(m) == other_before);
+  CHECK(state_of(other) == states[3]);
+
+  CHECK(m.observer() == &journal);
+  CHECK(other.observer() == nullptr);
+  REQUIRE(journal.size() == 4);
+  CHECK(journal.step(1)->kind == StepKind::Explicit);  // the pending move
+  for (std::size_t k = 2; k <= 4; ++k) {
+    CHECK(journal.step(k)->label == "mesh replaced");
+    CHECK(journal.step(k)->kind == StepKind::Explicit);
+  }
+  CHECK(journal.step(2)->delta.after() == Sizes{18, 37, 20});
+  CHECK_FALSE(journal.has_pending_changes());
+
+  Journal::Reader reader(journal);
+  for (std::size_t k : {3, 0, 4, 1, 2, 4, 0}) {
+    INFO("step " << k);
+    journal.seek(k);
+    reader.seek(k);
+    CHECK(state_of(m) == states[k]);
+    CHECK(state_of(reader.mesh()) == states[k]);
+  }
+  journal.seek(4);
+  while (journal.undo()) {
+  }
+  CHECK(state_of(m) == states[0]);
+}
+
+TEST_CASE("a move out of an observed mesh copies it and carries no observer", "[journal][assign]") {
+  Mesh m = grid_mesh(2, 2);
+  const State before = state_of(m);
+  Journal journal(m);
+  Mesh taken(std::move(m));
+  CHECK(taken.observer() == nullptr);
+  CHECK(state_of(taken) == before);
+  CHECK(state_of(m) == before);  // the journal's mesh did not lose its storage unseen
+  Mesh target = grid_mesh(1, 1);
+  target = std::move(m);
+  CHECK(target.observer() == nullptr);
+  CHECK(state_of(m) == before);
+  CHECK_FALSE(journal.has_pending_changes());
+  CHECK(journal.size() == 0);
+}

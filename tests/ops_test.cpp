@@ -2,7 +2,9 @@
 // operation, stops a broken operation in checked mode naming the invariant, and honours
 // cancellation and the operation budget. For algorithms: direct writes (moves) become
 // their own step, checked mode validates steps, collapse places the survivor, every call
-// can be cancelled, and the algorithm's track is not the local operations' track.
+// can be cancelled, and the algorithm's track is not the local operations' track. A mesh
+// assigned over ops.mesh() is a direct write, and DirectWrites::PositionsOnly stops
+// direct writes of anything but positions.
 #include "assignment/ops.h"
 
 #include <atomic>
@@ -10,6 +12,7 @@
 #include <cmath>
 #include <limits>
 #include <thread>
+#include <utility>
 
 #include <catch2/catch.hpp>
 
@@ -377,5 +380,111 @@ TEST_CASE("the algorithm's track and the local operations' track are separate", 
   SECTION("the same algorithm on its own track's stubs reaches them") {
     Ops ops(mesh, {.track = &student_algorithm});
     CHECK_THROWS_AS(student_algorithm.loop_subdivide(ops, LoopOptions{}), NotImplemented);
+  }
+}
+
+// --- a mesh assigned over ops.mesh(), and what an algorithm may write itself ---
+
+namespace {
+// Loop's connectivity on a copy, by an Ops of its own: what a scheme could assign back.
+Mesh split_on_a_copy(const Mesh& mesh) {
+  Mesh copy = mesh;
+  Ops own(copy, {.track = &reference_track()});
+  REQUIRE(own.split(copy.edge(0)));
+  return copy;
+}
+}  // namespace
+
+TEST_CASE("a mesh assigned over ops.mesh() is a direct write of the whole mesh", "[ops][assign]") {
+  Mesh mesh = icosphere(1);
+  const Mesh before = mesh;
+  Journal journal(mesh);
+  {
+    Ops ops(mesh, {.track = &reference_track(), .journal = &journal, .checked = true});
+    MeshObserver* const recorder = mesh.observer();
+    SECTION("journaled as its own step, undone through the journal") {
+      mesh = split_on_a_copy(mesh);
+      CHECK(mesh.observer() == recorder);  // not the copy's (it had none)
+      CHECK(mesh.n_vertices() == 43);
+      ops.step("new positions");
+      REQUIRE(journal.size() == 2);
+      CHECK(journal.step(1)->label == "mesh replaced");
+      journal.undo();
+      journal.undo();
+      CHECK(mesh.n_vertices() == 42);
+      CHECK(mesh.positions() == before.positions());
+    }
+    SECTION("checked mode validates all of it at the next step") {
+      Mesh broken = mesh;
+      flip_missing_one_set_next(broken, broken.edge(20));
+      Mesh other = std::move(broken);
+      std::swap(mesh, other);
+      CHECK(mesh.observer() == recorder);
+      CHECK(other.observer() == nullptr);
+      try {
+        ops.step("new positions");
+        FAIL("the broken mesh assigned was not stopped");
+      } catch (const OpsStopped& stop) {
+        CHECK(stopped_for(stop, OpsStopped::Reason::InvariantBroken));
+      }
+    }
+  }
+  CHECK(mesh.observer() == &journal);
+}
+
+TEST_CASE("DirectWrites::PositionsOnly stops direct writes of anything but positions",
+          "[ops][direct]") {
+  Mesh mesh = icosphere(1);
+  const bool checked = GENERATE(false, true);
+  INFO((checked ? "checked" : "unchecked"));
+  Ops ops(mesh, {.track = &reference_track(),
+                 .checked = checked,
+                 .direct_writes = DirectWrites::PositionsOnly});
+  REQUIRE(ops.split(mesh.edge(0)));
+  auto outside = [&](auto call, const std::string& writes) {
+    try {
+      call();
+      FAIL("the direct writes were not stopped");
+    } catch (const OpsStopped& stop) {
+      CHECK(stopped_for(stop, OpsStopped::Reason::OutsideOps));
+      CHECK(std::string(stop.what()) ==
+            "changed connectivity outside Ops (direct writes after op #1: " + writes +
+                "): connectivity changes only through Ops' operations");
+    }
+  };
+  SECTION("positions, through ops.move or the setter, and the framework's operations") {
+    ops.move(mesh.vertex(1), lifted(mesh.vertex(1)));
+    mesh.vertex(2).set_position(lifted(mesh.vertex(2)));
+    CHECK_NOTHROW(ops.step("new positions"));
+    CHECK_NOTHROW(ops.insert_vertex(mesh.edge(3)));
+    mesh.vertex(4).set_position(lifted(mesh.vertex(4)));
+    CHECK_NOTHROW(ops.finish());
+    CHECK_NOTHROW(ops.phase("done"));
+  }
+  SECTION("a halfedge written: the next operation does not run") {
+    const Halfedge h = mesh.halfedge(40);
+    h.set_next(h.next());
+    outside([&] { ops.split(mesh.edge(5)); }, "2 halfedges");
+    CHECK(ops.operations() == 1);
+  }
+  SECTION("allocation and a vertex's halfedge, at phase()") {
+    mesh.new_vertex({0, 0, 0});
+    mesh.vertex(3).set_halfedge(mesh.vertex(3).halfedge());
+    outside([&] { ops.phase("positions"); }, "2 vertices");
+  }
+  SECTION("a face erased and the garbage collected, at step()") {
+    mesh.erase(mesh.face(2));
+    mesh.garbage_collection();
+    outside([&] { ops.step("smooth"); }, "garbage collection, 1 face");
+  }
+  SECTION("a mesh assigned over ops.mesh() after the last step, at finish()") {
+    const int how = GENERATE(0, 1, 2);
+    INFO("assignment " << how);
+    Mesh result = split_on_a_copy(mesh);
+    if (how == 0) mesh = result;
+    if (how == 1) mesh = std::move(result);
+    if (how == 2) std::swap(mesh, result);
+    outside([&] { ops.finish(); }, "the whole mesh replaced");
+    CHECK_NOTHROW(ops.finish());  // reported once
   }
 }

@@ -28,27 +28,44 @@ class Ops::Recorder final : public MeshObserver {
 
   void before_write(ElementKind kind, Index index) override {
     if (active_ && !seen(kind, index)) save(kind, index);
-    if (!active_) note_direct(kind, index);
+    if (!active_) note_direct(kind, index), note_connectivity(kind, index);
     if (forward_) forward_->before_write(kind, index);
+  }
+  void before_position_write(Index vertex) override {
+    if (active_ && !seen(ElementKind::Vertex, vertex)) save(ElementKind::Vertex, vertex);
+    if (!active_) note_direct(ElementKind::Vertex, vertex);
+    if (forward_) forward_->before_position_write(vertex);
   }
   void after_allocate(ElementKind kind, Index index) override {
     if (active_) touched_.push_back({kind, index});
-    if (!active_) note_direct(kind, index);
+    if (!active_) note_direct(kind, index), note_connectivity(kind, index);
     if (forward_) forward_->after_allocate(kind, index);
   }
-  void before_garbage_collection() override {
-    if (forward_) forward_->before_garbage_collection();
+  void before_whole_mesh_write(WholeMeshWrite what) override {
+    if (forward_) forward_->before_whole_mesh_write(what);
   }
-  void after_garbage_collection() override {
-    if (!active_) direct_.clear(), direct_whole_mesh_ = true;  // every index changed
-    if (forward_) forward_->after_garbage_collection();
+  // An assignment is a direct write even inside an operation: what the operation touched
+  // no longer names records of this mesh.
+  void after_whole_mesh_write(WholeMeshWrite what) override {
+    const bool replaced = what == WholeMeshWrite::Replacement;
+    if (replaced && active_) start();
+    if (replaced || !active_) {
+      direct_.clear(), direct_whole_mesh_ = true;  // every index changed
+      (replaced ? replaced_ : collected_) = true;
+    }
+    if (forward_) forward_->after_whole_mesh_write(what);
   }
 
   // Direct writes: the records written outside operations since the last step.
   bool has_direct_writes() const { return direct_whole_mesh_ || !direct_.list().empty(); }
   const std::vector<ElementRef>& direct_writes() const { return direct_.list(); }
-  // Validates what the direct writes touched and forgets them.
-  ValidationReport check_direct_writes();
+  // What the direct writes changed besides positions: "6 halfedges, 1 face", "the whole
+  // mesh replaced", ...; empty when they only moved vertices.
+  std::string connectivity_writes() const;
+  const std::vector<ElementRef>& connectivity_records() const { return connectivity_.list(); }
+  // Validates what the direct writes touched (all of it after a whole-mesh write).
+  ValidationReport check_direct_writes() const;
+  void forget_direct_writes();
 
   // The records the operation wrote whose values differ from before.
   std::vector<ElementRef> changed() const;
@@ -57,11 +74,13 @@ class Ops::Recorder final : public MeshObserver {
   MeshObserver* forward() const { return forward_; }
 
  private:
-  void note_direct(ElementKind kind, Index index) {
-    if (kind != ElementKind::Edge) return direct_.add(kind, index);
-    direct_.add(ElementKind::Halfedge, 2 * index);  // the list holds records, not edges
-    direct_.add(ElementKind::Halfedge, 2 * index + 1);
+  static void note(detail::TouchedList& list, ElementKind kind, Index index) {
+    if (kind != ElementKind::Edge) return list.add(kind, index);
+    list.add(ElementKind::Halfedge, 2 * index);  // the list holds records, not edges
+    list.add(ElementKind::Halfedge, 2 * index + 1);
   }
+  void note_direct(ElementKind kind, Index index) { note(direct_, kind, index); }
+  void note_connectivity(ElementKind kind, Index index) { note(connectivity_, kind, index); }
   bool seen(ElementKind kind, Index index) const {
     return std::find(touched_.begin(), touched_.end(), ElementRef{kind, index}) != touched_.end();
   }
@@ -85,10 +104,43 @@ class Ops::Recorder final : public MeshObserver {
   std::vector<VertexImage> vertices_before_;
   std::vector<Index> faces_before_;
   detail::TouchedList direct_;
-  bool direct_whole_mesh_ = false;  // a garbage collection ran among the direct writes
+  bool direct_whole_mesh_ = false;             // a garbage collection ran among the direct writes
+  detail::TouchedList connectivity_;           // the direct writes of records other than positions
+  bool collected_ = false, replaced_ = false;  // garbage collection, assignment among them
 };
 
-ValidationReport Ops::Recorder::check_direct_writes() {
+namespace {
+std::string count_of(std::size_t n, const char* one, const char* many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+}  // namespace
+
+std::string Ops::Recorder::connectivity_writes() const {
+  std::size_t vertices = 0, halfedges = 0, faces = 0;
+  for (const ElementRef& ref : connectivity_.list()) {
+    vertices += ref.kind == ElementKind::Vertex;
+    halfedges += ref.kind == ElementKind::Halfedge;
+    faces += ref.kind == ElementKind::Face;
+  }
+  std::vector<std::string> parts;
+  if (replaced_) parts.push_back("the whole mesh replaced");
+  if (collected_) parts.push_back("garbage collection");
+  if (vertices > 0) parts.push_back(count_of(vertices, "vertex", "vertices"));
+  if (halfedges > 0) parts.push_back(count_of(halfedges, "halfedge", "halfedges"));
+  if (faces > 0) parts.push_back(count_of(faces, "face", "faces"));
+  std::string text;
+  for (std::size_t k = 0; k < parts.size(); ++k) text += (k ? ", " : "") + parts[k];
+  return text;
+}
+
+void Ops::Recorder::forget_direct_writes() {
+  direct_.clear();
+  direct_whole_mesh_ = false;
+  connectivity_.clear();
+  collected_ = replaced_ = false;
+}
+
+ValidationReport Ops::Recorder::check_direct_writes() const {
   ValidationReport report;
   if (direct_whole_mesh_) {
     report = validate(mesh_);
@@ -102,8 +154,6 @@ ValidationReport Ops::Recorder::check_direct_writes() {
     }
     report = validate_local(mesh_, region);
   }
-  direct_.clear();
-  direct_whole_mesh_ = false;
   return report;
 }
 
@@ -170,7 +220,9 @@ Ops::Ops(Mesh& mesh, OpsOptions options)
     : mesh_(mesh),
       options_(options),
       track_(options.track ? options.track : &default_track()),
-      recorder_(options.checked ? std::make_unique<Recorder>(mesh, mesh.observer()) : nullptr) {
+      recorder_(options.checked || options.direct_writes == DirectWrites::PositionsOnly
+                    ? std::make_unique<Recorder>(mesh, mesh.observer())
+                    : nullptr) {
   if (recorder_) mesh_.set_observer(recorder_.get());
 }
 
@@ -406,9 +458,6 @@ bool Ops::has_direct_writes() const {
 }
 
 namespace {
-std::string count_of(std::size_t n, const char* one, const char* many) {
-  return std::to_string(n) + " " + (n == 1 ? one : many);
-}
 std::size_t grown(std::size_t now, std::size_t before) { return now > before ? now - before : 0; }
 }  // namespace
 
@@ -441,14 +490,32 @@ std::string Ops::direct_writes_label() const {
 }
 
 void Ops::close_direct_writes() {
+  stop_outside_ops();
   if (has_direct_writes()) close_step(direct_writes_label(), {});
+}
+
+void Ops::stop_outside_ops() {
+  if (options_.direct_writes == DirectWrites::Any) return;
+  const std::string writes = recorder_->connectivity_writes();
+  if (writes.empty()) return;
+  const std::vector<ElementRef> culprits = recorder_->connectivity_records();
+  recorder_->forget_direct_writes();
+  moved_count_ = 0;
+  const std::string message = "changed connectivity outside Ops (direct writes after op #" +
+                              std::to_string(operations_) + ": " + writes +
+                              "): connectivity changes only through Ops' operations";
+  fail("direct writes outside Ops", message, StepKind::Explicit);
+  throw OpsStopped(OpsStopped::Reason::OutsideOps, message, culprits);
 }
 
 // Commits the pending changes as one Explicit step, validated first in checked mode.
 void Ops::close_step(std::string label, std::vector<ElementRef> focus) {
+  stop_outside_ops();
   StepStatus status = StepStatus::Unchecked;
   if (recorder_) {
-    const ValidationReport report = recorder_->check_direct_writes();
+    const ValidationReport report =
+        options_.checked ? recorder_->check_direct_writes() : ValidationReport{};
+    recorder_->forget_direct_writes();
     if (!report.ok()) {
       moved_count_ = 0;
       stop_broken(
@@ -456,7 +523,7 @@ void Ops::close_step(std::string label, std::vector<ElementRef> focus) {
           "step \"" + label + "\" (direct writes after op #" + std::to_string(operations_) + ")",
           label, StepKind::Explicit);
     }
-    status = StepStatus::Valid;
+    if (options_.checked) status = StepStatus::Valid;
   }
   if (options_.journal)
     options_.journal->commit(std::move(label), StepKind::Explicit, std::move(focus), status);
@@ -474,6 +541,8 @@ void Ops::phase(std::string label) {
   stop_before([&] { return "phase \"" + label + "\""; }, false);
   if (options_.journal) options_.journal->commit(std::move(label), StepKind::Phase);
 }
+
+void Ops::finish() { stop_outside_ops(); }
 
 void Ops::iteration(int i) {
   close_direct_writes();

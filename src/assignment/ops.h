@@ -17,7 +17,9 @@
 // 6 halfedges" otherwise. Checked mode validates what such a step closes (the region the
 // writes touched) like an operation's. Every call (operations, move, step, phase,
 // iteration) checks the cancellation flag, so a loop that only moves vertices can be
-// stopped from the viewer.
+// stopped from the viewer. With DirectWrites::PositionsOnly, closing direct writes that
+// changed anything but positions (connectivity records, allocation, erasure, garbage
+// collection, the whole mesh assigned over mesh()) stops the run instead (OutsideOps).
 //
 // Two tracks: the caller takes the algorithm from one Track (e.g. the student's
 // loop_subdivide) and gives Ops the track of the local operations (e.g. the reference's
@@ -39,6 +41,12 @@ namespace dgp {
 
 struct ValidationReport;
 
+// What an algorithm may write itself, outside Ops' operations (see the top of this file).
+enum class DirectWrites {
+  Any,            // anything: the algorithm is trusted (the viewer, scripts, tests)
+  PositionsOnly,  // vertex positions only (ops.move, v.set_position): the grader's
+};
+
 struct OpsOptions {
   // The local operations' track (flip, split, ...), nullptr: default_track(). Not the
   // algorithm's: whoever runs an algorithm picks its function from its own Track.
@@ -51,13 +59,15 @@ struct OpsOptions {
   // iteration() consume none, so they never exhaust it; the call that would exceed it
   // throws OpsStopped(BudgetExhausted) before changing the mesh.
   std::size_t budget = std::numeric_limits<std::size_t>::max();
+  DirectWrites direct_writes = DirectWrites::Any;
 };
 
 // Why an algorithm was stopped by its Ops. Thrown out of the operation that stopped it.
 class OpsStopped : public Error {
  public:
   // BadResult: the operation returned a null handle, one out of range or of another mesh.
-  enum class Reason { InvariantBroken, Cancelled, BudgetExhausted, BadResult };
+  // OutsideOps: direct writes changed more than DirectWrites::PositionsOnly allows.
+  enum class Reason { InvariantBroken, Cancelled, BudgetExhausted, BadResult, OutsideOps };
   OpsStopped(Reason reason, const std::string& message, std::vector<ElementRef> culprits = {})
       : Error(message), reason_(reason), culprits_(std::move(culprits)) {}
   Reason reason() const { return reason_; }
@@ -131,6 +141,10 @@ class Ops {
   // step() does, with the label above). \throw OpsStopped as step().
   void phase(std::string label);
   void iteration(int i);
+  // For whoever runs the algorithm, once it returned: stops as a step() would when the
+  // direct writes since the last step break options.direct_writes, e.g. a mesh assigned
+  // over mesh() after the last step. Closes nothing. \throw OpsStopped(OutsideOps)
+  void finish();
 
   Mesh& mesh() { return mesh_; }
   const Track& track() const { return *track_; }
@@ -171,6 +185,8 @@ class Ops {
   std::string direct_writes_label() const;
   void close_direct_writes();  // as their own step, if there are any
   void close_step(std::string label, std::vector<ElementRef> focus);
+  // OpsStopped(OutsideOps) when the direct writes break options.direct_writes.
+  void stop_outside_ops();
   void note_move(Index v);
 
   Mesh& mesh_;

@@ -82,7 +82,7 @@ Vertex Ops::insert_vertex(Edge e, std::string_view why) {
   const std::string target = element_name(ElementKind::Edge, e.index());
   before_operation("insert_vertex", target);
   const Vertex m = insert_midpoint(mesh_, e);
-  if (options_.checked || options_.journal)
+  if (recorder_ || options_.journal)
     after_operation("insert_vertex(" + target + ")", step_label("insert", target, why),
                     {{ElementKind::Edge, e.index()}, {ElementKind::Vertex, m.index()}});
   return m;
@@ -99,7 +99,7 @@ Vertex Ops::quadrangulate(Face f, std::string_view why) {
   before_operation("quadrangulate", target);
   thread_local std::vector<Halfedge> corners;  // reused: no allocation per face
   const Vertex z = quadrangulate_face(mesh_, f, corners);
-  if (options_.checked || options_.journal)
+  if (recorder_ || options_.journal)
     after_operation("quadrangulate(" + target + ")", step_label("quadrangulate", target, why),
                     {{ElementKind::Face, f.index()}, {ElementKind::Vertex, z.index()}});
   return z;

@@ -142,16 +142,17 @@ void Journal::commit_if_pending() {
   if (has_pending_changes()) commit("uncommitted changes", StepKind::Explicit);
 }
 
-// Garbage collection rewrites every record: the step holds whole-array images.
-void Journal::before_garbage_collection() {
+// Garbage collection and assignment rewrite every record: the step holds whole-array images.
+void Journal::before_whole_mesh_write(WholeMeshWrite) {
   commit_if_pending();
   detail::snapshot(pending_, *mesh_);
 }
 
-void Journal::after_garbage_collection() {
+void Journal::after_whole_mesh_write(WholeMeshWrite what) {
+  const bool collected = what == WholeMeshWrite::GarbageCollection;
   auto step = std::make_shared<Step>();
-  step->label = "garbage collection";
-  step->kind = StepKind::GarbageCollection;
+  step->label = collected ? "garbage collection" : "mesh replaced";
+  step->kind = collected ? StepKind::GarbageCollection : StepKind::Explicit;
   step->delta = detail::pack_delta(pending_, *mesh_);
   publish(std::move(step));
   pending_ = detail::PendingDelta{};  // gives back the whole-array capacity

@@ -14,9 +14,10 @@
 // mesh went through alive even when the writer drops them, and can walk back across them.
 //
 // What is recorded: connectivity, positions and slot counts, i.e. what the setters,
-// allocation, erase and garbage_collection() change. Attribute values are not recorded
-// (navigation resizes attribute arrays but leaves their values as they are), and replacing
-// the mesh wholesale (assignment) while a journal is attached is not seen.
+// allocation, erase, garbage_collection() and assignment change. Attribute values are not
+// recorded (navigation resizes attribute arrays but leaves their values as they are).
+// Garbage collection and replacing the mesh wholesale (an assignment, adopt_storage) are
+// committed by the journal as steps of their own, with whole-array images.
 //
 // Example:
 //   Journal journal(mesh);            // starts recording
@@ -39,7 +40,8 @@
 
 namespace dgp {
 
-// GarbageCollection steps are committed by the journal itself around garbage_collection().
+// GarbageCollection steps are committed by the journal itself around garbage_collection(),
+// and Explicit "mesh replaced" steps around an assignment of the whole mesh.
 enum class StepKind : std::uint8_t { Operation, Phase, Iteration, Explicit, GarbageCollection };
 const char* step_kind_name(StepKind kind);  // "operation", "phase", ... "garbage collection"
 
@@ -236,8 +238,9 @@ class Journal final : public MeshObserver {
   // MeshObserver
   void before_write(ElementKind kind, Index index) override;
   void after_allocate(ElementKind kind, Index index) override;
-  void before_garbage_collection() override;
-  void after_garbage_collection() override;
+  void before_position_write(Index vertex) override { before_write(ElementKind::Vertex, vertex); }
+  void before_whole_mesh_write(WholeMeshWrite what) override;
+  void after_whole_mesh_write(WholeMeshWrite what) override;
 
  private:
   void save_halfedge(Index h);
@@ -256,7 +259,7 @@ class Journal final : public MeshObserver {
   std::vector<StepPtr> steps_;
   std::size_t bytes_ = 0;
   std::size_t cursor_ = 0;
-  // The pending step (whole arrays while garbage_collection() runs).
+  // The pending step (whole arrays while garbage_collection() or an assignment runs).
   detail::PendingDelta pending_;
   detail::EpochSet seen_[3];  // per record kind (vertex, halfedge, face): saved this step
   std::uint64_t filter_[3] = {0, 0, 0};  // per record kind: bit i % 64 set when i may be saved

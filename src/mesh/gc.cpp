@@ -35,7 +35,7 @@ Remap Mesh::garbage_collection() {
   std::vector<Index> halfedge_remap(halfedges_.size());
   for (Index h = 0; h < halfedges_.size(); ++h) halfedge_remap[h] = remap.halfedge(h);
 
-  if (observer_) observer_->before_garbage_collection();
+  if (observer_) observer_->before_whole_mesh_write(WholeMeshWrite::GarbageCollection);
   for (Index h = 0; h < halfedges_.size(); ++h) {
     const Index to = halfedge_remap[h];
     if (to == kNoIndex) continue;
@@ -62,7 +62,7 @@ Remap Mesh::garbage_collection() {
   registries_[int(ElementKind::Halfedge)].compact_all(halfedge_remap, 2 * ne);
   registries_[int(ElementKind::Edge)].compact_all(remap.edge, ne);
   registries_[int(ElementKind::Face)].compact_all(remap.face, nf);
-  if (observer_) observer_->after_garbage_collection();
+  if (observer_) observer_->after_whole_mesh_write(WholeMeshWrite::GarbageCollection);
   return remap;
 }
 

@@ -127,11 +127,14 @@ Mesh::Mesh(const Mesh& other)
   std::copy(std::begin(other.erased_), std::end(other.erased_), std::begin(erased_));
 }
 
-Mesh& Mesh::operator=(const Mesh& other) {
-#ifdef DGP_CHECKED
-  check_writable("Mesh::operator=");
-#endif
-  if (this == &other) return *this;
+template <class Replace>
+void Mesh::replace_storage(Replace replace) {
+  if (observer_) observer_->before_whole_mesh_write(WholeMeshWrite::Replacement);
+  replace();
+  if (observer_) observer_->after_whole_mesh_write(WholeMeshWrite::Replacement);
+}
+
+void Mesh::copy_storage(const Mesh& other) {
   halfedges_ = other.halfedges_;
   vertex_halfedge_ = other.vertex_halfedge_;
   positions_ = other.positions_;
@@ -139,11 +142,45 @@ Mesh& Mesh::operator=(const Mesh& other) {
   std::copy(std::begin(other.erased_), std::end(other.erased_), std::begin(erased_));
   for (auto& registry : registries_) registry = detail::AttributeRegistry();
   for (int k = 0; k < 4; ++k) registries_[k].resize_all(slots(ElementKind(k)));
+}
+
+void Mesh::take_storage(Mesh& other) {
+  halfedges_ = std::exchange(other.halfedges_, {});
+  vertex_halfedge_ = std::exchange(other.vertex_halfedge_, {});
+  positions_ = std::exchange(other.positions_, {});
+  face_halfedge_ = std::exchange(other.face_halfedge_, {});
+  std::copy(std::begin(other.erased_), std::end(other.erased_), std::begin(erased_));
+  std::fill(std::begin(other.erased_), std::end(other.erased_), 0);
+  for (int k = 0; k < 4; ++k) registries_[k] = std::move(other.registries_[k]);
+}
+
+Mesh& Mesh::operator=(const Mesh& other) {
+#ifdef DGP_CHECKED
+  check_writable("Mesh::operator=");
+#endif
+  if (this == &other) return *this;
+  replace_storage([&] { copy_storage(other); });
   return *this;
 }
 
-Mesh::Mesh(Mesh&& other) noexcept = default;
-Mesh& Mesh::operator=(Mesh&& other) noexcept = default;
+// An observed or frozen mesh is copied: its observer (a journal, an Ops) would not see its
+// storage go, and a frozen one must not change.
+Mesh::Mesh(Mesh&& other) noexcept {
+  if (other.observer_ || other.is_frozen())
+    copy_storage(other);
+  else
+    take_storage(other);
+}
+
+Mesh& Mesh::operator=(Mesh&& other) {
+#ifdef DGP_CHECKED
+  check_writable("Mesh::operator=");
+#endif
+  if (this == &other) return *this;
+  if (other.observer_ || other.is_frozen()) return *this = other;
+  replace_storage([&] { take_storage(other); });
+  return *this;
+}
 
 // --- queries ---
 
@@ -217,12 +254,14 @@ void Mesh::adopt_storage(std::vector<HalfedgeRecord> halfedges, std::vector<Inde
 #ifdef DGP_CHECKED
   check_writable("Mesh::adopt_storage");
 #endif
-  halfedges_ = std::move(halfedges);
-  vertex_halfedge_ = std::move(vertex_halfedge);
-  positions_ = std::move(positions);
-  face_halfedge_ = std::move(face_halfedge);
-  std::fill(std::begin(erased_), std::end(erased_), 0);
-  for (int k = 0; k < 4; ++k) registries_[k].resize_all(slots(ElementKind(k)));
+  replace_storage([&] {
+    halfedges_ = std::move(halfedges);
+    vertex_halfedge_ = std::move(vertex_halfedge);
+    positions_ = std::move(positions);
+    face_halfedge_ = std::move(face_halfedge);
+    std::fill(std::begin(erased_), std::end(erased_), 0);
+    for (int k = 0; k < 4; ++k) registries_[k].resize_all(slots(ElementKind(k)));
+  });
 }
 
 // --- erasure ---

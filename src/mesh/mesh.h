@@ -33,14 +33,22 @@ struct HalfedgeRecord {
   bool operator==(const HalfedgeRecord&) const = default;
 };
 
-// Told before any record changes, so a journal can save its before-image.
+// What rewrites every record at once: garbage_collection(), or the mesh replaced by an
+// assignment (copy or move) or adopt_storage().
+enum class WholeMeshWrite { GarbageCollection, Replacement };
+
+// Told before any record changes, so a journal can save its before-image. It belongs to
+// the Mesh object, not to its value: assignment keeps the target's observer (and tells it
+// the whole mesh is replaced); a copy or a move starts without one.
 class MeshObserver {
  public:
   virtual ~MeshObserver() = default;
   virtual void before_write(ElementKind kind, Index index) = 0;
+  // Vertex::set_position: a vertex record written, its connectivity unchanged.
+  virtual void before_position_write(Index vertex) { before_write(ElementKind::Vertex, vertex); }
   virtual void after_allocate(ElementKind kind, Index index) = 0;
-  virtual void before_garbage_collection() {}  // a journal saves the whole before-image
-  virtual void after_garbage_collection() {}
+  virtual void before_whole_mesh_write(WholeMeshWrite) {}  // a journal saves the whole image
+  virtual void after_whole_mesh_write(WholeMeshWrite) {}
 };
 
 // Index remap returned by garbage_collection(): old index -> new index, kNoIndex if erased.
@@ -81,10 +89,15 @@ using FaceRange = detail::ElementRange<Face>;
 class Mesh {
  public:
   Mesh() = default;
+  // Copies and moves take connectivity and positions, never the observer or the freeze
+  // state (see MeshObserver, FreezeGuard). Assignment is a write of the whole mesh: the
+  // target's observer is told (before_whole_mesh_write), and in checked builds a frozen
+  // target throws. A move from an observed or frozen mesh copies it, so that mesh and its
+  // observer keep their value.
   Mesh(const Mesh& other);  // deep copy of connectivity and positions (not attributes)
   Mesh& operator=(const Mesh& other);
-  Mesh(Mesh&& other) noexcept;
-  Mesh& operator=(Mesh&& other) noexcept;
+  Mesh(Mesh&& other) noexcept;    // copies an observed or frozen `other` (see above)
+  Mesh& operator=(Mesh&& other);  // may throw: FrozenMesh, and whatever the observer throws
   ~Mesh() = default;
 
   // Live element counts (erased ones excluded) [O(1)].
@@ -131,7 +144,8 @@ class Mesh {
   Face new_face();
   void reserve(std::size_t vertices, std::size_t edges, std::size_t faces);
   // For the builder: takes over arrays it filled at their final size, replacing the whole
-  // storage. The caller guarantees a valid mesh (the builder checked the soup) [O(1)].
+  // storage (an observer is told, as for an assignment). The caller guarantees a valid
+  // mesh (the builder checked the soup) [O(1)].
   void adopt_storage(std::vector<HalfedgeRecord> halfedges, std::vector<Index> vertex_halfedge,
                      std::vector<glm::dvec3> positions, std::vector<Index> face_halfedge);
 
@@ -167,9 +181,8 @@ class Mesh {
   void check(const detail::Handle& h, ElementKind kind, const char* call) const;
 
   // True while a FreezeGuard holds this mesh. In checked builds every write (the handle
-  // setters, allocation, erase, garbage_collection, reserve, the raw restores, copy
-  // assignment; not a move assignment, which cannot throw) then throws FrozenMesh naming the call;
-  // unchecked builds do not look.
+  // setters, allocation, erase, garbage_collection, reserve, the raw restores, copy and move
+  // assignment) then throws FrozenMesh naming the call; unchecked builds do not look.
   bool is_frozen() const { return frozen_.any(); }
   // Throws FrozenMesh "`call` on a frozen mesh" when frozen. \throw FrozenMesh [O(1)]
   void check_writable(const char* call) const;
@@ -184,6 +197,14 @@ class Mesh {
   void notify_write(ElementKind kind, Index i) {
     if (observer_) observer_->before_write(kind, i);
   }
+  void notify_position_write(Index v) {
+    if (observer_) observer_->before_position_write(v);
+  }
+  // Replaces the whole storage by `replace()`, telling the observer around it.
+  template <class Replace>
+  void replace_storage(Replace replace);
+  void copy_storage(const Mesh& other);  // connectivity and positions; attributes dropped
+  void take_storage(Mesh& other);        // leaves `other` empty
 
   std::vector<HalfedgeRecord> halfedges_;
   std::vector<Index> vertex_halfedge_;

@@ -241,7 +241,7 @@ inline void Vertex::set_halfedge(Halfedge h) const {
 inline void Vertex::set_position(const glm::dvec3& p) const {
   DGP_CHECK(kind, "Vertex::set_position");
   DGP_CHECK_WRITABLE("Vertex::set_position");
-  mesh_->notify_write(kind, index_);
+  mesh_->notify_position_write(index_);
   mesh_->positions_[index_] = p;
 }
 

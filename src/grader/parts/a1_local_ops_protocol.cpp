@@ -13,8 +13,8 @@ namespace {
 
 using nlohmann::json;
 
-constexpr std::array<const char*, 4> kStopReasons = {"invariant_broken", "cancelled",
-                                                     "budget_exhausted", "bad_result"};
+constexpr std::array<const char*, 5> kStopReasons = {
+    "invariant_broken", "cancelled", "budget_exhausted", "bad_result", "outside_ops"};
 
 std::string format_point(const glm::dvec3& p) {
   std::ostringstream out;

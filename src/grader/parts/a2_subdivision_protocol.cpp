@@ -17,7 +17,8 @@ constexpr std::size_t kMaxSettings = 16;
 
 OpsStopped::Reason reason_named(const std::string& name) {
   for (OpsStopped::Reason r : {OpsStopped::Reason::InvariantBroken, OpsStopped::Reason::Cancelled,
-                               OpsStopped::Reason::BudgetExhausted, OpsStopped::Reason::BadResult})
+                               OpsStopped::Reason::BudgetExhausted, OpsStopped::Reason::BadResult,
+                               OpsStopped::Reason::OutsideOps})
     if (name == to_string(r)) return r;
   throw InvalidInput("unknown stop reason '" + name.substr(0, 40) + "'");
 }

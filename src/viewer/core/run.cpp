@@ -42,7 +42,8 @@ void Run::work(const std::shared_ptr<State>& state, const RunRequest& request) {
       case OpsStopped::Reason::Cancelled: outcome.status = RunStatus::Cancelled; break;
       case OpsStopped::Reason::InvariantBroken: outcome.status = RunStatus::InvariantBroken; break;
       case OpsStopped::Reason::BudgetExhausted: outcome.status = RunStatus::BudgetExhausted; break;
-      case OpsStopped::Reason::BadResult: outcome.status = RunStatus::Threw; break;
+      case OpsStopped::Reason::BadResult:
+      case OpsStopped::Reason::OutsideOps: outcome.status = RunStatus::Threw; break;
     }
     outcome.message = stopped.what();
     outcome.culprits = stopped.culprits();
