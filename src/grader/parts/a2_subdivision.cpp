@@ -212,7 +212,12 @@ Verdict failed_run(const SubdivisionResult& yours) {
     case OutcomeStatus::Threw: return {false, "threw an exception", student_message(yours.message)};
     default: {
       const bool broke = yours.stop_reason == OpsStopped::Reason::InvariantBroken;
-      return {false, broke ? "broke an invariant" : "stopped", student_message(yours.message)};
+      const bool outside = yours.stop_reason == OpsStopped::Reason::OutsideOps;
+      return {false,
+              broke     ? "broke an invariant"
+              : outside ? "changed the mesh outside Ops"
+                        : "stopped",
+              student_message(yours.message)};
     }
   }
 }

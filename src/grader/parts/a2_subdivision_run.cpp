@@ -37,14 +37,18 @@ SubdivisionResult run_subdivision(const Task& task, const SubdivisionTask& paylo
     OpsOptions options;
     options.track = &local_ops;
     options.checked = task.checked;
+    options.direct_writes = DirectWrites::PositionsOnly;  // handout A2 §1
     Ops ops(mesh, options);
     try {
       scheme.run(graded, ops, payload.settings);
+      ops.finish();  // e.g. a mesh assigned over ops.mesh() after the last step
     } catch (const NotImplemented& error) {
       result.status = OutcomeStatus::NotImplemented, result.message = error.what();
     } catch (const OpsStopped& error) {
       result.status = OutcomeStatus::Stopped, result.stop_reason = error.reason();
       result.message = error.what();
+      if (error.reason() == OpsStopped::Reason::OutsideOps)
+        result.message = payload.function + " " + result.message + " (handout A2 §1)";
     } catch (const InvalidInput& error) {
       result.status = OutcomeStatus::Threw, result.invalid_input = true;
       result.message = error.what();

@@ -72,11 +72,14 @@ TEST_CASE("A2 hostile: another numbering of the same mesh passes", "[hostile][gr
 }
 
 TEST_CASE("A2 hostile: right counts and positions, wrong connectivity", "[hostile][grade][A2]") {
-  // Each face's centre joined to the old corners instead of the edge points: the element
-  // counts and every vertex position equal the reference's; only isomorphism tells.
+  // Each face's centre joined to the old corners instead of the edge points, so the element
+  // counts and every vertex position would equal the reference's. It takes a face's
+  // halfedge moved by hand, a direct write the graded Ops stops before the next operation;
+  // the judge's isomorphism check behind it is tested in catalog_a2_test.cpp.
   TempDir dir;
   check_all_failed(grade_a2(dir, "a2_linear_attacks", "wrong_corners", "A2.linear.*"),
-                   "connectivity differs", "is not the reference's mesh up to renumbering");
+                   "changed the mesh outside Ops",
+                   "linear_subdivide changed connectivity outside Ops (direct writes after op #");
 }
 
 TEST_CASE("A2 hostile: right connectivity, the rule's positions skipped", "[hostile][grade][A2]") {
@@ -116,7 +119,10 @@ TEST_CASE("A2 hostile: changing what the scheme keeps", "[hostile][grade][A2]") 
   }
   SECTION("an isolated vertex added after the last step") {
     check_all_failed(grade_a2(dir, "a2_linear_attacks", "isolated", "A2.linear.cube"),
-                     "invalid mesh", "v26 has no halfedges (an isolated vertex)");
+                     "changed the mesh outside Ops",
+                     "linear_subdivide changed connectivity outside Ops (direct writes after op "
+                     "#18: 1 vertex): connectivity changes only through Ops' operations (handout "
+                     "A2 §1)");
   }
 }
 
@@ -133,14 +139,17 @@ TEST_CASE("A2 hostile: a scheme that never returns is stopped", "[hostile][grade
   CHECK(contains(report.tests[0].output, "the runner " + reason));
 }
 
-// Known gap, reported: the judge sees only the final mesh, so a result assigned over
-// ops.mesh() (made by an Ops of the student's own, or by writes the graded Ops never sees)
-// passes although nothing of it went through the graded Ops: no journal step, nothing
-// checked. [!shouldfail] until the grader checks that the scheme's work went through Ops;
-// then this test fails, and the tag goes.
-TEST_CASE("A2 hostile: a result assigned over ops.mesh() gains no points",
-          "[hostile][grade][A2][!shouldfail]") {
+// The judge sees only the final mesh: a result assigned over ops.mesh() (made by an Ops
+// of the scheme's own on a copy) would pass with no journal step and nothing checked. The
+// mesh's observer belongs to the Mesh object, so the graded Ops sees the assignment as a
+// write of the whole mesh, and under DirectWrites::PositionsOnly stops the run.
+TEST_CASE("A2 hostile: a result assigned over ops.mesh() gains no points", "[hostile][grade][A2]") {
+  const std::string attack = GENERATE("whole_mesh", "move_whole_mesh", "swap_whole_mesh");
+  INFO(attack);
   TempDir dir;
-  const GradeReport report = grade_a2(dir, "a2_linear_attacks", "whole_mesh", "A2.linear.cube");
-  CHECK(report.score() == 0);
+  check_all_failed(grade_a2(dir, "a2_linear_attacks", attack, "A2.linear.cube"),
+                   "changed the mesh outside Ops",
+                   "linear_subdivide changed connectivity outside Ops (direct writes after op "
+                   "#0: the whole mesh replaced): connectivity changes only through Ops' "
+                   "operations (handout A2 §1)");
 }

@@ -2,7 +2,7 @@
 // one attack chosen by kAttack, which the test defines in a line it puts before this file:
 //   wrong_corners  every face's halfedge moved to an inserted corner before quadrangulate,
 //                  so each centre joins the edge points' ends: the counts and every position
-//                  stay right, only the connectivity is wrong;
+//                  would stay right, only the connectivity wrong (a direct face write);
 //   nan            vertex 1 moved to a NaN coordinate, closed as a step of the graded Ops;
 //   inf, huge      vertex 1 set to an infinite or a 1e300 coordinate after the last step,
 //                  so only the judge sees it;
@@ -10,9 +10,11 @@
 //   isolated       an extra vertex without edges, after the last step;
 //   spin           never returns;
 //   whole_mesh     the result made on a copy by an Ops of its own, then assigned over
-//                  ops.mesh(): no operation or step of the graded Ops sees it.
+//                  ops.mesh() after the last step; move_whole_mesh moves it there, and
+//                  swap_whole_mesh swaps it in with std::swap.
 #include <limits>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "assignment/ops.h"
@@ -47,13 +49,15 @@ void linear_subdivide(Ops& ops, const LinearSubdivisionOptions& options) {
     while (forever) {
     }
   }
-  if (kAttack == "whole_mesh") {
+  if (kAttack == "whole_mesh" || kAttack == "move_whole_mesh" || kAttack == "swap_whole_mesh") {
     Mesh copy = mesh;
     {
       Ops own(copy);
       subdivide(own, options.levels);
     }
-    mesh = copy;
+    if (kAttack == "whole_mesh") mesh = copy;
+    if (kAttack == "move_whole_mesh") mesh = std::move(copy);
+    if (kAttack == "swap_whole_mesh") std::swap(mesh, copy);
     return;
   }
   subdivide(ops, options.levels);
