@@ -13,9 +13,16 @@ target_compile_definitions(dgp_assignment PRIVATE DGP_DEFAULT_TRACK="${DGP_DEFAU
 # go whole into every target that links it, so the side's table is always registered.
 # Every source sees track.h (forced include), so a definition whose signature differs from
 # its declared type fails to compile even if the file forgot the include.
+# SIDE ns: the namespace (and track name) when it is not `name`; LOCAL_OPERATIONS_ONLY: the
+# registrar sets the local operations only (Track::local_operations_only).
 function(dgp_track_side name)
-  add_library(dgp_${name} OBJECT ${ARGN} ${CMAKE_CURRENT_SOURCE_DIR}/track_side.cpp)
-  target_compile_definitions(dgp_${name} PRIVATE DGP_TRACK_SIDE=${name})
+  cmake_parse_arguments(PARSE_ARGV 1 T "LOCAL_OPERATIONS_ONLY" "SIDE" "")
+  if(NOT T_SIDE)
+    set(T_SIDE ${name})
+  endif()
+  add_library(dgp_${name} OBJECT ${T_UNPARSED_ARGUMENTS} ${CMAKE_CURRENT_SOURCE_DIR}/track_side.cpp)
+  target_compile_definitions(dgp_${name} PRIVATE DGP_TRACK_SIDE=${T_SIDE}
+                             $<$<BOOL:${T_LOCAL_OPERATIONS_ONLY}>:DGP_TRACK_LOCAL_OPERATIONS_ONLY>)
   target_compile_options(dgp_${name} PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/track.h)
   target_link_libraries(dgp_${name} PUBLIC dgp_assignment)
 endfunction()
@@ -33,6 +40,7 @@ set_property(SOURCE ${dgp_student_sources} APPEND PROPERTY COMPILE_OPTIONS -Wno-
 # reference/ mirrors student/: the reference of student/PART.cpp is the folder
 # reference/PART/ (every .cpp in it) or the single file reference/PART.cpp. A part without
 # one, with both, or a reference source beside no student file stops the configure.
+# Sets dgp_reference_part_<PART> to each part's sources too.
 function(dgp_reference_sources out)
   set(reference ${PROJECT_SOURCE_DIR}/reference)
   set(parts)
@@ -45,8 +53,10 @@ function(dgp_reference_sources out)
       message(FATAL_ERROR "reference/${part}.cpp and reference/${part}/ both exist: keep one")
     elseif(EXISTS ${reference}/${part}.cpp)
       list(APPEND sources ${reference}/${part}.cpp)
+      set(dgp_reference_part_${part} ${reference}/${part}.cpp PARENT_SCOPE)
     elseif(folder_sources)
       list(APPEND sources ${folder_sources})
+      set(dgp_reference_part_${part} ${folder_sources} PARENT_SCOPE)
     else()
       message(FATAL_ERROR "student/${part}.cpp has no reference: add reference/${part}/*.cpp "
                           "(or reference/${part}.cpp)")
@@ -66,4 +76,12 @@ endfunction()
 if(IS_DIRECTORY ${PROJECT_SOURCE_DIR}/reference)
   dgp_reference_sources(dgp_reference_part_sources)
   dgp_track_side(reference ${dgp_reference_part_sources})
+  # The reference's local operations and nothing else of it (prerequisite independence):
+  # the part of student/local_ops.cpp, registered as a "reference" track whose only members
+  # are the local operations, for the runners named <runner>-reference-ops (grader).
+  if(NOT dgp_reference_part_local_ops)
+    message(FATAL_ERROR "reference/local_ops/ is missing: the reference-ops runner needs it")
+  endif()
+  dgp_track_side(reference_local_ops ${dgp_reference_part_local_ops} SIDE reference
+                 LOCAL_OPERATIONS_ONLY)
 endif()

@@ -27,7 +27,9 @@ void run_algorithm(const Track& track, Ops& ops, std::span<const std::string> se
   const Options options = make_options<Options>(settings);
   Type* const function = track.*member;
   if (!function)
-    throw Error("track " + std::string(track.name) + " has no " + function_name<member>);
+    throw Error(
+        "track " + std::string(track.name) + " has no " + std::string(function_name<member>) +
+        (track.local_operations_only ? " (this program links only its local operations)" : ""));
   function(ops, options);
 }
 

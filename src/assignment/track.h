@@ -62,6 +62,9 @@ DGP_ASSIGNMENT_FUNCTIONS(DGP_DECLARE_FUNCTION)
 struct Track {
   std::string_view name;  // "student" or "reference"
   DGP_ASSIGNMENT_FUNCTIONS(DGP_TRACK_MEMBER)
+  // Only the local operations are set, the other members are null: the reference's side in
+  // a runner that grades an algorithm on the reference's local operations (<runner>-reference-ops).
+  bool local_operations_only = false;
 };
 
 // The tables linked into this program. A side whose library is not linked is absent:

@@ -11,7 +11,18 @@
 
 #define DGP_TRACK_STRING_(side) #side
 #define DGP_TRACK_STRING(side) DGP_TRACK_STRING_(side)
-#define DGP_TRACK_ENTRY(Type, function, ...) table.function = &DGP_TRACK_SIDE::function;
+// With DGP_TRACK_LOCAL_OPERATIONS_ONLY, only the LocalOperation rows are set (the
+// reference's local operations alone, for the reference-ops runners).
+#define DGP_ENTRY_SET(function) table.function = &DGP_TRACK_SIDE::function;
+#define DGP_ENTRY_LocalOperation(function) DGP_ENTRY_SET(function)
+#ifdef DGP_TRACK_LOCAL_OPERATIONS_ONLY
+#define DGP_ENTRY_Algorithm(function)
+#define DGP_ENTRY_Query(function)
+#else
+#define DGP_ENTRY_Algorithm(function) DGP_ENTRY_SET(function)
+#define DGP_ENTRY_Query(function) DGP_ENTRY_SET(function)
+#endif
+#define DGP_TRACK_ENTRY(Type, function, kind, ...) DGP_ENTRY_##kind(function)
 
 namespace dgp {
 namespace {
@@ -19,6 +30,9 @@ namespace {
 Track side_table() {
   Track table;
   table.name = DGP_TRACK_STRING(DGP_TRACK_SIDE);
+#ifdef DGP_TRACK_LOCAL_OPERATIONS_ONLY
+  table.local_operations_only = true;
+#endif
   DGP_ASSIGNMENT_FUNCTIONS(DGP_TRACK_ENTRY)
   return table;
 }

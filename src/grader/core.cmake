@@ -48,6 +48,14 @@ if(TARGET dgp_reference)
   add_executable(dgp-reference-runner $<TARGET_OBJECTS:dgp_runner_main>)
   target_link_libraries(dgp-reference-runner PRIVATE dgp_grader_runner dgp_reference)
 endif()
+# Prerequisite independence: the student's runner plus the reference's local operations and
+# nothing else of the reference, for the tests that grade a student's algorithm on them
+# (TestCase::local_ops_track); grade.cpp finds it as <runner>-reference-ops.
+if(TARGET dgp_reference_local_ops)
+  add_executable(dgp-runner-reference-ops $<TARGET_OBJECTS:dgp_runner_main>)
+  target_link_libraries(dgp-runner-reference-ops PRIVATE dgp_grader_runner dgp_student
+                        dgp_reference_local_ops)
+endif()
 
 # The trusted judge. The hidden tests live under reference/grading, absent from the
 # student release; there the visible tests are judged against tests/expected.
@@ -77,6 +85,10 @@ target_compile_definitions(dgp_grader PRIVATE
   DGP_EXPECTED_DIR="${PROJECT_SOURCE_DIR}/tests/expected"
   DGP_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 add_dependencies(dgp_grader dgp-runner)
+if(TARGET dgp-runner-reference-ops)
+  target_compile_definitions(dgp_grader PRIVATE DGP_HAVE_REFERENCE_OPS_RUNNER)
+  add_dependencies(dgp_grader dgp-runner-reference-ops)
+endif()
 if(TARGET dgp-reference-runner)
   target_compile_definitions(dgp_grader PRIVATE
     DGP_REFERENCE_RUNNER_PATH="$<TARGET_FILE:dgp-reference-runner>")

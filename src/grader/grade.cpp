@@ -30,6 +30,9 @@ constexpr std::size_t kShownOutputLines = 5;
 
 struct Setup {
   fs::path runner;
+  // The runner's companion on the reference's local operations (<runner>-reference-ops),
+  // for the tests graded on them (uses_reference_ops); empty when none is used.
+  fs::path reference_ops_runner;
   fs::path work;
   bool from_files = false;
   fs::path expected_dir;
@@ -55,11 +58,11 @@ std::string output_tail(const std::string& output) {
 
 // Launches the runner on a prepared folder and decodes the bundle it sent, or says why
 // there is nothing to judge (the runner failed, or its result is refused).
-std::optional<Verdict> receive(const TestCase& test, const Setup& setup, const fs::path& folder,
+std::optional<Verdict> receive(const TestCase& test, const fs::path& runner, const fs::path& folder,
                                const Mesh& input, std::size_t items, ResultBundle& bundle,
                                double* cpu_seconds) {
   const std::size_t limit = result_bundle_limit(input, items);
-  const Launch launch = launch_runner(setup.runner, folder, test.timeout_seconds, limit);
+  const Launch launch = launch_runner(runner, folder, test.timeout_seconds, limit);
   if (cpu_seconds) *cpu_seconds = launch.cpu_seconds;
   if (launch.result_too_large) {
     return Verdict{false, "result too large",
@@ -79,28 +82,39 @@ std::optional<Verdict> receive(const TestCase& test, const Setup& setup, const f
   return std::nullopt;
 }
 
+// A student's algorithm graded on the reference's local operations (prerequisite
+// independence) runs on the companion runner; with track reference the reference's own
+// runner has them all.
+bool uses_reference_ops(const TestCase& test, const std::string& track) {
+  return test.local_ops_track == "reference" && track == "student";
+}
+
 TestResult grade_one(const TestCase& test, const Setup& setup, const fs::path& folder) {
   const auto start = Clock::now();
+  const fs::path& runner =
+      uses_reference_ops(test, setup.track) ? setup.reference_ops_runner : setup.runner;
   TestResult result{
       test.id, test.assignment, test.title, test.visibility, 0, test.points, false, "", "", 0};
   fs::create_directories(folder);
   write_mesh(make_input(test), (folder / "input.obj").string());
   const Mesh input = read_mesh((folder / "input.obj").string()).mesh;  // what the runner reads
   PartContext context{folder,
-                      setup.runner,
+                      runner,
                       setup.track,
                       setup.from_files,
                       setup.expected_dir,
                       [&](std::size_t items, ResultBundle& bundle, double* cpu_seconds) {
-                        return receive(test, setup, folder, input, items, bundle, cpu_seconds);
+                        return receive(test, runner, folder, input, items, bundle, cpu_seconds);
                       }};
   const Verdict verdict = part_grader(test.part).grade(test, input, context);
   result.passed = verdict.passed;
   result.score = verdict.passed ? test.points : 0;
   result.reason = verdict.passed ? "passed" : verdict.reason;
   if (!verdict.passed) {
-    result.output = verdict.details + "\nseed " + std::to_string(test.seed) +
-                    "\nreplay: ./lab replay " + test.id + " --view";
+    result.output =
+        verdict.details +
+        (uses_reference_ops(test, setup.track) ? "\n[on the reference's local operations]" : "") +
+        "\nseed " + std::to_string(test.seed) + "\nreplay: ./lab replay " + test.id + " --view";
   }
   result.seconds = since(start);
   return result;
@@ -201,6 +215,34 @@ fs::path default_runner(const std::string& track) {
   return DGP_RUNNER_PATH;
 }
 
+// Where the tests on the reference's local operations run. This build links them (core.cmake
+// dgp-runner-reference-ops): beside `runner`, which must exist. The student release has
+// none: those tests then run on the student's own operations, said in one warning.
+void place_reference_ops_tests(std::vector<TestCase>& tests, Setup& setup,
+                               [[maybe_unused]] const fs::path& companion,
+                               [[maybe_unused]] GradeReport& report) {
+  std::size_t count = 0;
+  for (const TestCase& test : tests) count += uses_reference_ops(test, setup.track);
+  if (count == 0) return;
+#ifdef DGP_HAVE_REFERENCE_OPS_RUNNER
+  if (companion.empty() || !fs::exists(companion))
+    throw InvalidInput(
+        "grade: " + std::to_string(count) +
+        " tests run on the reference's local operations, which needs the runner " +
+        (companion.empty() ? setup.runner.string() + "-reference-ops" : companion.string()) +
+        " beside " + setup.runner.string() + "; it does not exist");
+  setup.reference_ops_runner = companion;
+#else
+  for (TestCase& test : tests)
+    if (uses_reference_ops(test, setup.track)) test.local_ops_track = "";
+  report.warnings.push_back(
+      std::to_string(count) +
+      " tests use the reference's local operations at grading time (so that a mistake in "
+      "your A1 operations costs A1's points only); this tree has no reference, so here they ran "
+      "on your own local operations");
+#endif
+}
+
 }  // namespace
 
 GradeReport grade(const GradeOptions& options) {
@@ -213,7 +255,7 @@ GradeReport grade(const GradeOptions& options) {
   setup.track = options.track;
   setup.from_files = options.expected_from_files || !reference_available();
   setup.expected_dir = options.expected_dir.empty() ? default_expected_dir() : options.expected_dir;
-  const std::vector<TestCase> tests = chosen_tests(options, setup.from_files);
+  std::vector<TestCase> tests = chosen_tests(options, setup.from_files);
   GradeReport report;
   report.track = options.track;
   report.submission = options.submission ? options.submission->filename().string() : "working tree";
@@ -221,6 +263,7 @@ GradeReport grade(const GradeOptions& options) {
   const WorkDir work(options);
   setup.work = work.path();
   setup.runner = options.runner ? fs::absolute(*options.runner) : default_runner(options.track);
+  fs::path companion = setup.runner.string() + "-reference-ops";
   if (options.submission) {
 #ifdef DGP_HAVE_SANDBOX
     const SubmissionBuild build = build_submission(*options.submission, setup.work / "submission");
@@ -230,10 +273,12 @@ GradeReport grade(const GradeOptions& options) {
       return report;
     }
     setup.runner = build.runner;
+    companion = build.reference_ops_runner;
 #else
     throw InvalidInput("grade: --submission needs the sandbox, which this build lacks");
 #endif
   }
+  place_reference_ops_tests(tests, setup, companion, report);
   grade_all(tests, setup, options, report);
   report.seconds = since(start);
   return report;

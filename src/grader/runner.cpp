@@ -24,6 +24,10 @@ RunResult execute_task(const Task& task, Mesh& mesh) {
   try {
     local = &track_named(task.local_ops_track.empty() ? task.track : task.local_ops_track);
     graded = &track_named(task.track);  // the graded side must be linked too
+    if (graded->local_operations_only)
+      throw InvalidInput("track '" + task.track +
+                         "' holds only its local operations in this runner: it can lend them "
+                         "(local_ops_track) but cannot be graded here");
     part = &part_runner(task.part);
   } catch (const std::exception& error) {
     result.stopped = error.what();

@@ -13,7 +13,8 @@ namespace dgp::grader {
 
 // Runs the task on `mesh` with its part's runner (part.h), the graded track task.track and
 // the local operations of task.local_ops_track (or task.track); result.stopped says why
-// nothing ran when a track or the part is not in this runner. Never throws for what the
+// nothing ran when a track or the part is not in this runner, or when the graded track
+// holds only its local operations (Track::local_operations_only). Never throws for what the
 // track's functions do [O(the part's run)].
 RunResult execute_task(const Task& task, Mesh& mesh);
 

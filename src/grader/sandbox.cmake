@@ -82,6 +82,12 @@ function(dgp_write_submission_config)
   set(q "\"")
   set(sep "\"$<COMMA>\"")
   set(student dgp_student)
+  # The reference's local operations, for the submission's <build>/dgp-runner-reference-ops
+  # (core.cmake); none in the student release.
+  set(reference_ops "")
+  if(TARGET dgp_reference_local_ops)
+    set(reference_ops "${q}$<JOIN:$<TARGET_OBJECTS:dgp_reference_local_ops>,${sep}>${q}")
+  endif()
   file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/submission_config.json CONTENT
 "{
   ${q}source_dir${q}: ${q}${PROJECT_SOURCE_DIR}${q},
@@ -93,6 +99,7 @@ function(dgp_write_submission_config)
   ${q}options${q}: [${q}$<JOIN:$<TARGET_PROPERTY:${student},COMPILE_OPTIONS>,${sep}>${q}],
   ${q}student_objects${q}: [${q}$<JOIN:$<TARGET_OBJECTS:${student}>,${sep}>${q}],
   ${q}main_objects${q}: [${q}$<JOIN:$<TARGET_OBJECTS:dgp_runner_main>,${sep}>${q}],
+  ${q}reference_local_ops_objects${q}: [${reference_ops}],
   ${q}link_flags${q}: [${q}$<JOIN:${link_flags};$<TARGET_PROPERTY:dgp-runner,LINK_OPTIONS>,${sep}>${q}],
   ${q}link_inputs${q}: [${q}$<JOIN:${items},${sep}>${q}]
 }

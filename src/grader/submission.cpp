@@ -42,6 +42,8 @@ SubmissionBuild build_in(const fs::path& submission, const fs::path& work_dir) {
   }
   build.ok = true;
   build.runner = build_dir / "dgp-runner";
+  if (!config.reference_local_ops_objects.empty())
+    build.reference_ops_runner = build_dir / "dgp-runner-reference-ops";
   return build;
 }
 

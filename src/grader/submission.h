@@ -17,7 +17,10 @@ struct SubmissionBuild {
   // zip, no manifest file present, ...), or "link".
   std::string failed_step;
   std::string message;  // the compiler's first errors, or which symbol was rejected and why
-  std::filesystem::path runner;            // the linked runner, when ok
+  std::filesystem::path runner;  // the linked runner, when ok
+  // The same objects with the reference's local operations (runner + "-reference-ops"), for
+  // the tests graded on them; empty when this build has none (the student release).
+  std::filesystem::path reference_ops_runner;
   std::vector<std::string> taken_files;    // manifest files found ("student/local_ops.cpp")
   std::vector<std::string> ignored_files;  // everything else in the submission
   std::vector<std::string> missing_files;  // manifest files absent (the stubs are used)

@@ -56,6 +56,7 @@ SubmissionConfig load_config(const fs::path& path) {
   config.compile_args.push_back("-fdiagnostics-color=never");
   config.student_objects = strings(json, "student_objects");
   config.main_objects = strings(json, "main_objects");
+  config.reference_local_ops_objects = strings(json, "reference_local_ops_objects");
   config.link_flags = strings(json, "link_flags");
   config.link_inputs = strings(json, "link_inputs");
   return config;
@@ -134,14 +135,17 @@ std::string check_object(const SubmissionConfig&, const fs::path& build_dir,
   }
 }
 
-// Links build_dir/dgp-runner from the runner's main, the student objects (taken files
-// compiled, the stubs for the others) and the runner's libraries. "" or the linker's errors.
-std::string link_runner(const SubmissionConfig& config, const fs::path& build_dir,
-                        const SubmissionBuild& build) {
+namespace {
+
+// Links build_dir/`output` from the runner's main, the student objects (taken files
+// compiled, the stubs for the others), `extra` objects and the runner's libraries.
+std::string link_one(const SubmissionConfig& config, const fs::path& build_dir,
+                     const SubmissionBuild& build, const std::string& output,
+                     const std::vector<std::string>& extra) {
   auto spec = tool_spec(build_dir);
   spec.argv = {config.compiler.string()};
   spec.argv.insert(spec.argv.end(), config.link_flags.begin(), config.link_flags.end());
-  spec.argv.insert(spec.argv.end(), {"-o", "dgp-runner"});
+  spec.argv.insert(spec.argv.end(), {"-o", output});
   std::vector<std::string> inputs = config.main_objects;
   for (const auto& name : config.manifest) {
     const bool taken = std::find(build.taken_files.begin(), build.taken_files.end(), name) !=
@@ -149,6 +153,7 @@ std::string link_runner(const SubmissionConfig& config, const fs::path& build_di
     inputs.push_back(taken ? (build_dir / (name + ".o")).string() : built_object(config, name));
   }
   inputs.push_back(built_object(config, "track_side.cpp"));
+  inputs.insert(inputs.end(), extra.begin(), extra.end());
   inputs.insert(inputs.end(), config.link_inputs.begin(), config.link_inputs.end());
   for (const auto& input : inputs) {
     spec.argv.push_back(input);
@@ -157,7 +162,22 @@ std::string link_runner(const SubmissionConfig& config, const fs::path& build_di
   spec.argv.push_back("-pthread");
   const auto outcome = run_sandboxed(spec);
   if (outcome.exited_cleanly()) return "";
-  return "the linker " + outcome.describe() + "\n" + first_lines(outcome.output, 20);
+  return "the linker " + outcome.describe() + " (" + output + ")\n" +
+         first_lines(outcome.output, 20);
+}
+
+}  // namespace
+
+// Links build_dir/dgp-runner and, when this build has the reference's local operations,
+// build_dir/dgp-runner-reference-ops from the same student objects plus those (the tests
+// graded on the reference's split and flip run there). "" or the linker's errors.
+std::string link_runner(const SubmissionConfig& config, const fs::path& build_dir,
+                        const SubmissionBuild& build) {
+  if (std::string errors = link_one(config, build_dir, build, "dgp-runner", {}); !errors.empty())
+    return errors;
+  if (config.reference_local_ops_objects.empty()) return "";
+  return link_one(config, build_dir, build, "dgp-runner-reference-ops",
+                  config.reference_local_ops_objects);
 }
 
 }  // namespace dgp::grader::detail

@@ -20,6 +20,8 @@ struct SubmissionConfig {
   std::vector<std::string> include_dirs;     // read-only in the sandbox
   std::vector<std::string> student_objects;  // this build's stubs and track_side.o
   std::vector<std::string> main_objects;
+  // The reference's local operations and their registrar; empty in the student release.
+  std::vector<std::string> reference_local_ops_objects;
   std::vector<std::string> link_flags;
   std::vector<std::string> link_inputs;  // after the student's objects, in order
 };
@@ -44,7 +46,8 @@ std::string compile_file(const SubmissionConfig& config, const std::filesystem::
 // check_object: build_dir/name.o through read_object() and check_object_symbols().
 std::string check_object(const SubmissionConfig& config, const std::filesystem::path& build_dir,
                          const std::string& name);
-// link_runner: build_dir/dgp-runner, or the linker's first errors.
+// link_runner: build_dir/dgp-runner, and build_dir/dgp-runner-reference-ops when the
+// recipe has the reference's local operations, or the linker's first errors.
 std::string link_runner(const SubmissionConfig& config, const std::filesystem::path& build_dir,
                         const SubmissionBuild& build);
 

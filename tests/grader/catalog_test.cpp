@@ -37,7 +37,8 @@ TEST_CASE("catalog ids are unique, well formed and name their assignment", "[gra
     CHECK(ids.insert(test.id).second);
     CHECK(std::regex_match(test.id, form));
     CHECK(test.id.rfind(test.assignment + ".", 0) == 0);
-    CHECK(test.points > 0);
+    // Points, or none for an informational test that says so in its title.
+    CHECK((test.points > 0 || (test.points == 0 && test.title.ends_with("(informational)"))));
     CHECK(test.timeout_seconds > 0);
     CHECK(test.timeout_seconds <= 30);
     CHECK_FALSE(test.title.empty());

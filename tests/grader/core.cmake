@@ -13,6 +13,7 @@ if(TARGET dgp_reference)
                ${CMAKE_CURRENT_SOURCE_DIR}/judge_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/grade_test.cpp
                ${CMAKE_CURRENT_SOURCE_DIR}/refusal_rules_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/replay_step_test.cpp)
   target_link_libraries(grader_core_test PRIVATE dgp_grader dgp_reference dgp_student)
+  target_compile_definitions(grader_core_test PRIVATE DGP_RUNNER_PATH="$<TARGET_FILE:dgp-runner>")
   add_dependencies(grader_core_test dgp-runner)
   # A6 (closest-point queries) in the grader: catalog, protocol, grade() and the judge.
   dgp_add_test(grader_a6_test ${CMAKE_CURRENT_SOURCE_DIR}/catalog_a6_test.cpp)

@@ -180,22 +180,57 @@ TEST_CASE("a runner that crashes or misbehaves fails its test with the sandbox's
   CHECK_THROWS_AS(grade(options), InvalidInput);
 }
 
-TEST_CASE("the student's runner holds no reference code: a test on the reference's ops fails",
-          "[grader][grade]") {
-  TestCase test;
-  for (TestCase& t : catalog()) {
-    if (t.id == "A1.split.random_disk") test = std::move(t);
+TEST_CASE(
+    "prerequisite independence: a test on the reference's local operations runs on "
+    "the runner that links them",
+    "[grader][grade]") {
+  static const bool registered = [] {  // once, though each section runs the case again
+    TestCase test;
+    for (TestCase& t : catalog()) {
+      if (t.id == "A1.split.random_disk") test = std::move(t);
+    }
+    test.id = "T1.split.on_reference_ops";
+    test.assignment = "T1";
+    test.local_ops_track = "reference";
+    register_test(test);
+    return true;
+  }();
+  REQUIRE(registered);
+  SECTION("graded on the student track, the stubs' split is never called: it passes") {
+    const GradeReport report = run("student", "T1.*");
+    REQUIRE(report.tests.size() == 1);
+    INFO(report.tests[0].output);
+    CHECK(report.tests[0].passed);
+    CHECK(report.warnings.empty());
   }
-  test.id = "T1.split.on_reference_ops";
-  test.assignment = "T1";
-  test.local_ops_track = "reference";
-  register_test(test);
-  const GradeReport report = run("student", "T1.*");
+  SECTION("with track reference, the reference's own runner serves it") {
+    check_full_marks(run("reference", "T1.*"));
+  }
+  SECTION("a --runner without its <runner>-reference-ops companion cannot grade it") {
+    const fs::path dir = scratch("companion");
+    fs::copy_file(DGP_RUNNER_PATH, dir / "dgp-runner");
+    GradeOptions options;
+    options.only = "T1.*";
+    options.runner = dir / "dgp-runner";
+    try {
+      grade(options);
+      FAIL("grade() ran a test on the reference's operations without the companion runner");
+    } catch (const InvalidInput& error) {
+      CHECK(std::string(error.what()).find("dgp-runner-reference-ops beside") != std::string::npos);
+    }
+    options.only = "A1.split.boundary";  // no test needs it: the companion is not looked for
+    CHECK(grade(options).tests.size() == 1);
+  }
+}
+
+TEST_CASE("prerequisite independence: a failed Loop on the reference's operations says so",
+          "[grader][grade]") {
+  const GradeReport report = run("student", "A2.loop.tetrahedron");
   REQUIRE(report.tests.size() == 1);
   INFO(report.tests[0].output);
   CHECK_FALSE(report.tests[0].passed);
-  CHECK(report.tests[0].output.find("track 'reference' is not linked into this program") !=
-        std::string::npos);
+  CHECK(report.tests[0].reason == "not implemented");
+  CHECK(report.tests[0].output.find("[on the reference's local operations]") != std::string::npos);
 }
 
 TEST_CASE("grading that cannot run throws: an unknown track, no matching test", "[grader][grade]") {

@@ -1,7 +1,9 @@
 // A2's visible tests (handout A2 §7): each scheme on closed meshes, meshes with boundary,
 // vertices of valence 3 and 12 or more, polygons (linear and Catmull-Clark) and varied
 // options. Judged by judge_subdivision() against the reference's result; hidden tests in
-// reference/grading/a2_subdivision_hidden.cpp.
+// reference/grading/a2_subdivision_hidden.cpp. Loop builds on the student's split and flip:
+// every Loop test that carries points runs on the reference's (prerequisite independence,
+// handout A2 §7), so a wrong A1 operation costs A1's points only.
 
 #include <cmath>
 #include <numbers>
@@ -28,6 +30,7 @@ TestCase subdivision_test(std::string id, std::string title, TestKind kind, doub
   test.kind = kind;
   test.points = points;
   test.make_mesh = std::move(mesh);
+  if (scheme == "loop_subdivide" && points > 0) test.local_ops_track = "reference";
   return test;
 }
 
@@ -140,6 +143,12 @@ void add_a2_subdivision_tests(std::vector<TestCase>& tests) {
   tests.push_back(subdivision_test("A2.loop.two_levels", "loop_subdivide levels=2: a bipyramid",
                                    K::Easy, 3, kLoop, {"levels=2"},
                                    fixed([] { return bipyramid(5); })));
+  // The one Loop on the student's own split and flip: it shows both working together, and
+  // carries no points, so that a wrong split or flip is not charged to A2.
+  tests.push_back(subdivision_test(
+      "A2.loop.own_split_flip",
+      "loop_subdivide on your own split_edge and flip_edge: a jittered icosphere (informational)",
+      K::Easy, 0, kLoop, {}, jittered_by_seed([] { return icosphere(1); })));
 }
 
 }  // namespace dgp::grader

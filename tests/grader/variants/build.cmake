@@ -86,7 +86,9 @@ target_compile_options(dgp_variant_side PRIVATE -include ${PROJECT_SOURCE_DIR}/s
 target_link_libraries(dgp_variant_side PUBLIC dgp_assignment)
 
 # dgp-variant-ID: a runner like dgp-runner, with `mutated` (a path, or "" for none) in
-# place of base/FILE.
+# place of base/FILE; and dgp-variant-ID-reference-ops, the same objects with the
+# reference's local operations, where grade runs the tests on them (prerequisite
+# independence: a broken split of the variant's must not reach them).
 function(dgp_variant_runner id file mutated)
   set(objects)
   foreach(other IN LISTS variant_files)
@@ -95,14 +97,22 @@ function(dgp_variant_runner id file mutated)
       list(APPEND objects dgp_variant_base_${stem})
     endif()
   endforeach()
-  add_executable(dgp-variant-${id} $<TARGET_OBJECTS:dgp_runner_main> ${mutated})
-  cmake_path(GET file PARENT_PATH part)  # the part's folder holds its headers (helpers.h)
-  target_include_directories(dgp-variant-${id} PRIVATE ${variant_dir}/base/${part})
-  target_compile_options(dgp-variant-${id} PRIVATE
-                         -include ${PROJECT_SOURCE_DIR}/src/assignment/track.h)
-  target_link_libraries(dgp-variant-${id} PRIVATE ${objects} dgp_variant_side
-                        dgp_grader_runner)
-  set_target_properties(dgp-variant-${id} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${variant_dir}/bin)
+  if(mutated)
+    add_library(dgp_variant_${id} OBJECT ${mutated})
+    cmake_path(GET file PARENT_PATH part)  # the part's folder holds its headers (helpers.h)
+    target_include_directories(dgp_variant_${id} PRIVATE ${variant_dir}/base/${part})
+    target_compile_options(dgp_variant_${id} PRIVATE
+                           -include ${PROJECT_SOURCE_DIR}/src/assignment/track.h)
+    target_link_libraries(dgp_variant_${id} PUBLIC dgp_assignment)
+    list(APPEND objects dgp_variant_${id})
+  endif()
+  add_executable(dgp-variant-${id} $<TARGET_OBJECTS:dgp_runner_main>)
+  target_link_libraries(dgp-variant-${id} PRIVATE ${objects} dgp_variant_side dgp_grader_runner)
+  add_executable(dgp-variant-${id}-reference-ops $<TARGET_OBJECTS:dgp_runner_main>)
+  target_link_libraries(dgp-variant-${id}-reference-ops PRIVATE ${objects} dgp_variant_side
+                        dgp_reference_local_ops dgp_grader_runner)
+  set_target_properties(dgp-variant-${id} dgp-variant-${id}-reference-ops PROPERTIES
+                        RUNTIME_OUTPUT_DIRECTORY ${variant_dir}/bin)
 endfunction()
 
 # kind: "full" (must score full marks) or "partial" (must lose points).
@@ -154,6 +164,17 @@ if(count LESS 50)
   message(FATAL_ERROR "variants: ${count} variants in variants.cmake; one per refusal rule and "
                       "per \"fix the halfedge of\" statement makes at least 50")
 endif()
+# Prerequisite independence: a variant whose split leaves a quad loses A1's points, not A2's.
+if(NOT "split_one_side" IN_LIST variants)
+  message(FATAL_ERROR "variants: the prerequisite check needs the split_one_side variant")
+endif()
+add_test(NAME "variants: split_one_side loses A1's points, not A2's"
+         COMMAND ${CMAKE_COMMAND} -DDGP=$<TARGET_FILE:dgp>
+                 -DRUNNER=$<TARGET_FILE:dgp-variant-split_one_side> -DID=split_one_side
+                 -DWORK=${variant_dir}/prerequisite/split_one_side
+                 -P ${CMAKE_CURRENT_LIST_DIR}/prerequisite_variant.cmake)
+set_tests_properties("variants: split_one_side loses A1's points, not A2's" PROPERTIES
+                     LABELS grader)
 # After every variant's own test: the whole kill table in one log.
 set(variant_tests)
 foreach(id IN LISTS variants)
