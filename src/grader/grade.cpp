@@ -224,11 +224,12 @@ void place_reference_ops_tests(std::vector<TestCase>& tests, Setup& setup,
   std::size_t count = 0;
   for (const TestCase& test : tests) count += uses_reference_ops(test, setup.track);
   if (count == 0) return;
+  const std::string tests_text = std::to_string(count) + (count == 1 ? " test" : " tests");
 #ifdef DGP_HAVE_REFERENCE_OPS_RUNNER
   if (companion.empty() || !fs::exists(companion))
     throw InvalidInput(
-        "grade: " + std::to_string(count) +
-        " tests run on the reference's local operations, which needs the runner " +
+        "grade: " + tests_text + (count == 1 ? " runs" : " run") +
+        " on the reference's local operations, which needs the runner " +
         (companion.empty() ? setup.runner.string() + "-reference-ops" : companion.string()) +
         " beside " + setup.runner.string() + "; it does not exist");
   setup.reference_ops_runner = companion;
@@ -236,8 +237,8 @@ void place_reference_ops_tests(std::vector<TestCase>& tests, Setup& setup,
   for (TestCase& test : tests)
     if (uses_reference_ops(test, setup.track)) test.local_ops_track = "";
   report.warnings.push_back(
-      std::to_string(count) +
-      " tests use the reference's local operations at grading time (so that a mistake in "
+      tests_text + (count == 1 ? " uses" : " use") +
+      " the reference's local operations at grading time (so that a mistake in "
       "your A1 operations costs A1's points only); this tree has no reference, so here they ran "
       "on your own local operations");
 #endif
