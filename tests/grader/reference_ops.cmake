@@ -21,3 +21,8 @@ add_test(NAME "grader: the reference-ops runner holds the reference's local oper
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/reference_ops_symbols.cmake)
 set_tests_properties("grader: the reference-ops runner holds the reference's local operations only"
                      PROPERTIES LABELS grader)
+
+# The registrar alone, linked as the reference-ops runner is.
+dgp_add_test(reference_ops_track_test ${CMAKE_CURRENT_SOURCE_DIR}/reference_ops_track_test.cpp)
+target_link_libraries(reference_ops_track_test PRIVATE dgp_grader_runner dgp_student
+                      dgp_reference_local_ops)
