@@ -93,7 +93,9 @@ ObjectFile read_object(const std::string& data) {
       entry.defined = symbol.st_shndx != SHN_UNDEF;
       const unsigned binding = ELF64_ST_BIND(symbol.st_info);
       entry.local = binding == STB_LOCAL;
-      entry.weak = binding == STB_WEAK;
+      // A template's static data member (std::to_string's digit table) is a unique
+      // global: deduplicated like a weak COMDAT instance.
+      entry.weak = binding == STB_WEAK || binding == STB_GNU_UNIQUE;
       entry.ifunc = type == STT_GNU_IFUNC;
       entry.comdat = symbol.st_shndx < in_comdat.size() && in_comdat[symbol.st_shndx];
       if (!entry.name.empty()) object.symbols.push_back(std::move(entry));

@@ -391,6 +391,15 @@ TEST_CASE("The framework's queries are off limits in the A6 file only", "[intake
   CHECK(detail::check_object_symbols(object, kFile, false).empty());
 }
 
+// A false positive here refuses an honest student: std::to_string instantiates a template's
+// static data member (a GNU unique symbol), once taken for the student's own global.
+TEST_CASE("The symbol check accepts the standard library a student uses", "[intake]") {
+  TempDir dir;
+  const auto build = build_submission(folder_with(dir, "standard_library"), dir.path / "work");
+  INFO(build.message);
+  CHECK(build.ok);
+}
+
 TEST_CASE("A printed verdict builds, and is only output when run", "[intake]") {
   TempDir dir;
   const auto build = build_submission(folder_with(dir, "fake_pass"), dir.path / "work");
