@@ -2,7 +2,7 @@
 // neither their definitions nor their data reach the student release. Compiled into the
 // judge (dgp_grader) by its name, P_hidden.cpp for part P (src/grader/core.cmake).
 
-#include "grader/catalog_helpers.h"
+#include "grader/parts/a1_local_ops_catalog.h"
 #include "mesh/primitives.h"
 
 namespace dgp::grader {

@@ -2,6 +2,7 @@
 // (dgp_grader) by its name, P_hidden.cpp for part P (src/grader/core.cmake).
 
 #include "grader/catalog_helpers.h"
+#include "grader/parts/a2_subdivision.h"
 #include "mesh/primitives.h"
 
 namespace dgp::grader {

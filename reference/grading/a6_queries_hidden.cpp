@@ -1,7 +1,7 @@
 // A6's hidden tests: instructor-only, like the rest of reference/. Compiled into the judge
 // (dgp_grader) by its name, P_hidden.cpp for part P (src/grader/core.cmake).
 
-#include "grader/catalog_helpers.h"
+#include "grader/parts/a6_queries_catalog.h"
 #include "mesh/primitives.h"
 
 namespace dgp::grader {

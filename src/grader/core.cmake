@@ -1,14 +1,39 @@
 # The grader's core (DESIGN.md "Grader"): the runner <-> judge protocol, the untrusted
 # runner, and the trusted judge (catalog, generators, judging, expected results, grade()).
 
-# The grader's parts (part.h), found by file name in parts/: P_run.cpp and P_protocol.cpp
-# are the runner's side (what a task carries and how it runs), every other P*.cpp the
-# judge's (its tests and its verdicts). The list of parts is DGP_GRADER_PARTS (parts/parts.h).
+# The grader's parts (part.h): the list is DGP_GRADER_PARTS in parts/parts.h, and a part P's
+# sources are parts/P.cpp and parts/P_*.cpp. P_run*.cpp and P_protocol*.cpp are the runner's
+# side (what a task carries and how it runs), every other one the judge's (its tests, its
+# verdicts, its replay). A source of no listed part is an error.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/parts/parts.h dgp_grader_parts_header)
+string(REGEX MATCHALL "\n *X\\([a-z0-9_]+\\)" dgp_grader_part_entries "${dgp_grader_parts_header}")
+set(dgp_grader_parts)
+foreach(entry IN LISTS dgp_grader_part_entries)
+  string(REGEX REPLACE "^\n *X\\(([a-z0-9_]+)\\)$" "\\1" part "${entry}")
+  list(APPEND dgp_grader_parts ${part})
+endforeach()
+set_property(GLOBAL PROPERTY DGP_GRADER_PARTS ${dgp_grader_parts})  # for tests/grader
 file(GLOB dgp_grader_part_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/parts/*.cpp)
-set(dgp_grader_part_runners ${dgp_grader_part_sources})
-list(FILTER dgp_grader_part_runners INCLUDE REGEX "_(run|protocol)\\.cpp$")
-set(dgp_grader_part_judges ${dgp_grader_part_sources})
-list(FILTER dgp_grader_part_judges EXCLUDE REGEX "_(run|protocol)\\.cpp$")
+set(dgp_grader_part_runners)
+set(dgp_grader_part_judges)
+foreach(source IN LISTS dgp_grader_part_sources)
+  get_filename_component(name ${source} NAME_WE)
+  set(owner)
+  foreach(part IN LISTS dgp_grader_parts)
+    if(name STREQUAL part OR name MATCHES "^${part}_")
+      set(owner ${part})
+    endif()
+  endforeach()
+  if(NOT owner)
+    message(FATAL_ERROR "src/grader/parts/${name}.cpp belongs to no grader part "
+                        "(DGP_GRADER_PARTS in parts/parts.h: ${dgp_grader_parts})")
+  endif()
+  if(name MATCHES "^${owner}_(run|protocol)")
+    list(APPEND dgp_grader_part_runners ${source})
+  else()
+    list(APPEND dgp_grader_part_judges ${source})
+  endif()
+endforeach()
 
 # Task and result files, and the raw mesh dump: shared by the runner and the judge.
 add_library(dgp_grader_protocol STATIC
@@ -22,7 +47,6 @@ target_link_libraries(dgp_grader_protocol PUBLIC dgp_mesh nlohmann_json::nlohman
 # It holds no expected output; which track it calls is chosen by name at run time.
 add_library(dgp_grader_runner STATIC
   ${CMAKE_CURRENT_SOURCE_DIR}/runner.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/runner_ops.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/part.cpp
   ${dgp_grader_part_runners}
 )
@@ -54,18 +78,11 @@ endif()
 add_library(dgp_grader STATIC
   ${CMAKE_CURRENT_SOURCE_DIR}/results.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/catalog.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/catalog_rounds.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/part_graders.cpp
   ${dgp_grader_part_judges}
   ${CMAKE_CURRENT_SOURCE_DIR}/generators.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/judge.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/judge_mesh.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/judge_components.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/judge_queries.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/judge_bvh.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/expected.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/refusal_rules.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/replay_step.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/launch.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/timing.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/grade.cpp
@@ -86,24 +103,19 @@ if(TARGET dgp_grader_sandbox)
   target_link_libraries(dgp_grader PUBLIC dgp_grader_sandbox)
   target_compile_definitions(dgp_grader PRIVATE DGP_HAVE_SANDBOX)
 endif()
-# Hidden tests, by name: reference/grading/P_hidden.cpp for every part P (parts/P.cpp).
+# Hidden tests, by name: reference/grading/P_hidden.cpp for every part P of the list.
 # The student release has no reference/ folder, and so no hidden tests; in the
 # instructor's tree a part without its file is a mistake.
 if(EXISTS ${PROJECT_SOURCE_DIR}/reference)
   set(dgp_grader_hidden)
-  foreach(source IN LISTS dgp_grader_part_judges)
-    get_filename_component(part ${source} NAME_WE)
-    if(part MATCHES "_catalog$")
-      continue()
-    endif()
+  foreach(part IN LISTS dgp_grader_parts)
     set(hidden ${PROJECT_SOURCE_DIR}/reference/grading/${part}_hidden.cpp)
     if(NOT EXISTS ${hidden})
-      message(FATAL_ERROR "grader part ${part} (src/grader/parts/${part}.cpp) has no hidden tests: "
+      message(FATAL_ERROR "grader part ${part} (parts/parts.h) has no hidden tests: "
                           "reference/grading/${part}_hidden.cpp is missing")
     endif()
     list(APPEND dgp_grader_hidden ${hidden})
   endforeach()
-  file(GLOB dgp_grader_hidden_found CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/reference/grading/*_hidden.cpp)
   target_sources(dgp_grader PRIVATE ${dgp_grader_hidden})
   target_compile_definitions(dgp_grader PRIVATE DGP_HAVE_HIDDEN_TESTS)
 endif()

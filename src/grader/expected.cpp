@@ -4,7 +4,7 @@
 #include <fstream>
 
 #include "grader/generators.h"
-#include "grader/parts/a2_subdivision.h"
+#include "grader/part.h"
 #include "grader/protocol_json.h"
 #include "grader/runner.h"
 #include "mesh/builder.h"
@@ -93,10 +93,6 @@ bool reference_available() {
 
 Mesh make_input(const TestCase& test) { return canonical(test.make_mesh(test.seed)); }
 
-double locate_tolerance(const Mesh& input) {
-  return 1e-7 * std::max(bounding_box(input).diagonal(), 1e-300);
-}
-
 Task make_task(const TestCase& test, const std::string& track) {
   Task task;
   task.test = test.id;
@@ -107,35 +103,8 @@ Task make_task(const TestCase& test, const std::string& track) {
   return task;
 }
 
-Task make_task(const TestCase& test, const Mesh& input, std::vector<OperationSpec> operations,
-               const std::string& track) {
-  Task task = make_task(test, track);
-  set_local_ops_task(task, {locate_tolerance(input), std::move(operations)});
-  return task;
-}
-
 Expected compute_expected(const TestCase& test, const Mesh& input) {
-  // A6 query tests are judged against the framework's queries (judge_queries): nothing to
-  // expect but the input's fingerprint, so their files stay tiny and need no reference.
-  if (is_subdivision_test(test)) return subdivision_expected(test, input);
-  if (!is_local_ops_test(test)) return {};
-  if (!reference_available())
-    throw Error("compute_expected: " + test.id + ": the reference is not linked into this program");
-  Expected expected;
-  const LocalOpsSpec& spec = local_ops_spec(test);
-  expected.operations = spec.random.count > 0
-                            ? random_operations(input, spec.random, test.seed, reference_track())
-                            : spec.make_operations(input, test.seed);
-  Task task = make_task(test, input, expected.operations, "reference");
-  task.local_ops_track = "";  // the expectation is the reference's own, whatever the test says
-  expected.mesh = input;
-  const LocalOpsResult result = execute_local_ops(task, expected.mesh);
-  for (const Outcome& outcome : result.outcomes) {
-    if (outcome.status != OutcomeStatus::Returned && outcome.status != OutcomeStatus::Refused)
-      throw Error("compute_expected: " + test.id + ": the reference failed: " + outcome.message);
-  }
-  expected.outcomes = result.outcomes;
-  return expected;
+  return part_grader(test.part).expected(test, input);
 }
 
 Expected load_expected(const TestCase& test, const Mesh& input, const std::filesystem::path& dir) {

@@ -26,20 +26,11 @@ bool reference_available();
 // The test's input mesh, as the runner will read it back from the input file.
 Mesh make_input(const TestCase& test);
 
-// The absolute distance within which the runner finds a vertex by position: 1e-7 of the
-// input's bounding-box diagonal.
-double locate_tolerance(const Mesh& input);
-
 // The runner's task for `test` on `track`, without the part's payload.
 Task make_task(const TestCase& test, const std::string& track);
-// An A1 task for `test` on `track`, with the given operations.
-Task make_task(const TestCase& test, const Mesh& input, std::vector<OperationSpec> operations,
-               const std::string& track);
 
-// Draws the operations (fixed, or a random sequence run on the reference) and runs the
-// reference on them; empty for an A6 query test (judged by judge_queries, its file only
-// fingerprints the input, as for any test of another part). \throw Error when the
-// reference is not linked or fails.
+// The reference's expected results for `test`, from its part (PartGrader::expected).
+// \throw Error when the reference is not linked or fails.
 Expected compute_expected(const TestCase& test, const Mesh& input);
 
 // The stored expected results of `test` in `dir`. \throw IOError when missing, unreadable or

@@ -6,7 +6,7 @@
 #include <glm/geometric.hpp>
 
 #include "assignment/ops.h"
-#include "grader/runner_ops.h"
+#include "grader/parts/a1_local_ops_run_operation.h"
 #include "mesh/builder.h"
 #include "mesh/io.h"
 #include "mesh/primitives.h"

@@ -10,18 +10,22 @@ target_link_libraries(grader_protocol_test PRIVATE dgp_grader_runner)
 # The judge needs the reference (instructor tree); the student release has no such test.
 if(TARGET dgp_reference)
   dgp_add_test(grader_core_test ${CMAKE_CURRENT_SOURCE_DIR}/catalog_test.cpp
-               ${CMAKE_CURRENT_SOURCE_DIR}/judge_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/grade_test.cpp
-               ${CMAKE_CURRENT_SOURCE_DIR}/refusal_rules_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/replay_step_test.cpp)
+               ${CMAKE_CURRENT_SOURCE_DIR}/grade_test.cpp)
   target_link_libraries(grader_core_test PRIVATE dgp_grader dgp_reference dgp_student)
   add_dependencies(grader_core_test dgp-runner)
-  # A6 (closest-point queries) in the grader: catalog, protocol, grade() and the judge.
-  dgp_add_test(grader_a6_test ${CMAKE_CURRENT_SOURCE_DIR}/catalog_a6_test.cpp)
-  target_link_libraries(grader_a6_test PRIVATE dgp_grader dgp_reference dgp_student)
-  add_dependencies(grader_a6_test dgp-runner)
-  # A2 (subdivision) in the grader: catalog coverage, protocol, grade() and the judge.
-  dgp_add_test(grader_a2_test ${CMAKE_CURRENT_SOURCE_DIR}/catalog_a2_test.cpp)
-  target_link_libraries(grader_a2_test PRIVATE dgp_grader dgp_reference dgp_student)
-  add_dependencies(grader_a2_test dgp-runner dgp-reference-runner)
+  # Each part P's tests, by name: parts/P_test.cpp and parts/P_*_test.cpp make grader_P_test
+  # (its catalog entries, payloads, grade() and judge), and parts/P.cmake, if any, its CLI tests.
+  get_property(dgp_grader_parts GLOBAL PROPERTY DGP_GRADER_PARTS)
+  foreach(part IN LISTS dgp_grader_parts)
+    file(GLOB part_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/parts/${part}_test.cpp
+         ${CMAKE_CURRENT_SOURCE_DIR}/parts/${part}_*_test.cpp)
+    if(NOT part_tests)
+      continue()
+    endif()
+    dgp_add_test(grader_${part}_test ${part_tests})
+    target_link_libraries(grader_${part}_test PRIVATE dgp_grader dgp_reference dgp_student)
+    add_dependencies(grader_${part}_test dgp-runner dgp-reference-runner)
+  endforeach()
 endif()
 
 # dgp grade / dgp replay through the binary, as a user runs them.
@@ -59,22 +63,10 @@ if(TARGET dgp_reference)
                       STDOUT "Total +[0-9]+/[0-9]+ +100.0%" NOT_STDOUT "not implemented")
   dgp_grader_cli_test("grade --expected-files" CODE 0 ARGS grade --track reference --expected-files --only A1.tri*
                       STDOUT "Total +[0-9]+/[0-9]+ +100.0%")
-  dgp_grader_cli_test("replay on the reference" CODE 0
-                      ARGS replay A1.flip.random_icosphere --track reference -o ${grader_work}/replay
-                      STDOUT "input: .*A1.flip.random_icosphere.input.obj\n.*passed")
-  dgp_grader_cli_test("replay on the stubs" CODE 1 ARGS replay A1.split.boundary -o ${grader_work}/replay
-                      STDOUT "FAILED: not implemented\nsplit_edge is not implemented yet")
-  dgp_grader_cli_test("replay an A6 test on the reference" CODE 0
-                      ARGS replay A6.triangle.random --track reference -o ${grader_work}/replay6
-                      STDOUT "answered 300 of 300 queries\npassed")
-  dgp_grader_cli_test("replay an A6 test on the stubs" CODE 1
-                      ARGS replay A6.bvh.structure -o ${grader_work}/replay6
-                      STDOUT "FAILED: not implemented")
-  dgp_grader_cli_test("replay an A2 test on the reference" CODE 0
-                      ARGS replay A2.loop.two_levels --track reference -o ${grader_work}/replay2
-                      STDOUT "ran: returned\npassed")
-  dgp_grader_cli_test("replay an A2 test on the stubs" CODE 1
-                      ARGS replay A2.catmull_clark.cube -o ${grader_work}/replay2
-                      STDOUT "FAILED: not implemented\ncatmull_clark_subdivide is not implemented yet [(]handout A2 §3[)]")
 endif()
 dgp_grader_cli_test("replay unknown test" CODE 2 ARGS replay A9.nothing STDERR "no graded test 'A9.nothing'")
+# Each part's CLI tests (dgp replay of its tests, ...): parts/P.cmake.
+get_property(dgp_grader_parts GLOBAL PROPERTY DGP_GRADER_PARTS)
+foreach(part IN LISTS dgp_grader_parts)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/parts/${part}.cmake OPTIONAL)
+endforeach()

@@ -133,6 +133,13 @@ LocalOpsResult local_ops_result(const RunResult& result, std::size_t max_outcome
 // throws for what the track's functions do [O(operations * V)].
 LocalOpsResult run_local_ops(const Task& task, const LocalOpsTask& payload, const Track& local_ops,
                              Mesh& mesh);
+// The absolute distance within which the runner finds a vertex by position: 1e-7 of the
+// input's bounding-box diagonal.
+double locate_tolerance(const Mesh& input);
+// An A1 task for `test` on `track` (expected.h make_task), with the given operations.
+Task make_task(const TestCase& test, const Mesh& input, std::vector<OperationSpec> operations,
+               const std::string& track);
+
 // An A1 task run in this process (execute_task), its result read back [O(run_local_ops)].
 LocalOpsResult execute_local_ops(const Task& task, Mesh& mesh);
 // `task` with only its first `count` operations.

@@ -2,8 +2,9 @@
 // reference/grading/a1_local_ops_hidden.cpp. A1 (core: flip, split, collapse, triangulate) is worth
 // 100 points with its hidden tests; A1x (extra credit: collapse_face, dissolve, extrude) 15.
 
+#include "grader/parts/a1_local_ops_catalog.h"
+
 #include "assignment/track.h"
-#include "grader/catalog_helpers.h"
 #include "mesh/primitives.h"
 
 namespace dgp::grader {

@@ -4,9 +4,9 @@
 
 #include "grader/part.h"
 #include "grader/parts/a1_local_ops.h"
+#include "grader/parts/a1_local_ops_run_operation.h"
 #include "grader/parts/parts.h"
 #include "grader/runner.h"
-#include "grader/runner_ops.h"
 
 namespace dgp::grader {
 namespace {

@@ -1,10 +1,12 @@
 // Part A2's judge: the reference's result (computed here, or stored in tests/expected), the
-// task of the test's scheme, and judge_subdivision() on what came back.
+// task of the test's scheme, and judge_subdivision() on what came back; and its replay.
 
 #include "grader/parts/a2_subdivision.h"
 
 #include <algorithm>
 #include <exception>
+#include <filesystem>
+#include <iostream>
 #include <sstream>
 
 #include <glm/geometric.hpp>
@@ -14,19 +16,30 @@
 #include "grader/part.h"
 #include "grader/parts/parts.h"
 #include "grader/raw_dump.h"
+#include "grader/runner.h"
 #include "mesh/compare.h"
 #include "mesh/errors.h"
 #include "mesh/geometry.h"
+#include "mesh/io.h"
+#include "mesh/validate.h"
 
 namespace dgp::grader {
 namespace {
 
-// The test's levels setting (1 when it has none).
+// The test's levels: its last "levels=" setting, else the scheme's default, read through
+// the scheme's options schema (1 for a scheme without the option). \throw InvalidInput
+// for a value the schema refuses.
 int levels_of(const SubdivisionSpec& spec) {
-  int levels = 1;
-  for (const std::string& s : spec.settings)
-    if (s.rfind("levels=", 0) == 0) levels = std::stoi(s.substr(7));
-  return levels;
+  for (const OptionInfo& option : spec.scheme->options()) {
+    if (option.spec.name != "levels") continue;
+    std::string value = option.default_value;
+    for (const std::string& setting : spec.settings) {
+      const auto [key, text] = split_assignment(setting);
+      if (key == "levels") value = std::string(text);
+    }
+    return options_detail::parse_int(option.spec, value);
+  }
+  return 1;
 }
 
 // The reference's scheme on a copy of `input` with `settings`, the reference's local
@@ -54,30 +67,58 @@ class SubdivisionGrader final : public PartGrader {
 
   Verdict grade(const TestCase& test, const Mesh& input,
                 const PartContext& context) const override {
-    const SubdivisionSpec& spec = subdivision_spec(test);
-    const Expected expected = context.expected_from_files
-                                  ? load_expected(test, input, context.expected_dir)
-                                  : subdivision_expected(test, input);
+    const Expected expected = expected_for(test, input, context);
     const std::optional<Mesh> previous = subdivision_previous_level(test, input);
-    Task task = make_task(test, context.track);
-    set_subdivision_task(task, {std::string(spec.scheme->name), spec.settings});
-    write_task(task, context.folder / "task.json");
     ResultBundle bundle;
     // Room for the result: 256 bytes per element of the reference's result.
     const Mesh& m = expected.mesh;
     const std::size_t items = (m.n_vertices() + m.n_edges() + m.n_faces()) / 64 + 1;
-    if (auto failed = context.receive(items, bundle, nullptr)) return *failed;
+    if (auto failed = send_task(task_of(test, context.track), context, items, bundle))
+      return *failed;
     SubdivisionResult yours;
     Mesh your_mesh;
     try {
       yours = subdivision_result(bundle.result);
       your_mesh = raw_dump_from_bytes(bundle.raw_dump, "the runner's raw dump");
     } catch (const IOError& error) {
-      return {false, "garbled result",
-              std::string("the runner's result cannot be read: ") + error.what()};
+      return garbled_result(error);
     }
     return judge_subdivision(test, expected.mesh, previous ? &*previous : nullptr, yours,
                              your_mesh);
+  }
+
+  Expected expected(const TestCase& test, const Mesh& input) const override {
+    return subdivision_expected(test, input);
+  }
+
+  // The test's scheme run by the track in this process, judged like the grader.
+  ReplayVerdict replay(const TestCase& test, const Mesh& input,
+                       const ReplayContext& context) const override {
+    const Expected expected = context.expected_from_files
+                                  ? load_expected(test, input, context.expected_dir)
+                                  : subdivision_expected(test, input);
+    write_mesh(expected.mesh, (context.dir / (test.id + ".expected.obj")).string());
+    const Task task = task_of(test, context.track);
+    write_task(task, context.dir / "task.json");
+    Mesh yours = input;
+    const SubdivisionResult result = subdivision_result(execute_task(task, yours));
+    print_replay_heading(test, context.input_path);
+    std::cout << "ran: " << to_string(result.status) << '\n';
+    const std::string yours_path = (context.dir / (test.id + ".yours.obj")).string();
+    if (validate(yours).ok()) write_mesh(yours, yours_path);
+    const std::optional<Mesh> previous = subdivision_previous_level(test, input);
+    const Verdict verdict =
+        judge_subdivision(test, expected.mesh, previous ? &*previous : nullptr, result, yours);
+    return {print_replay_verdict(verdict),
+            std::filesystem::exists(yours_path) ? yours_path : context.input_path};
+  }
+
+ private:
+  static Task task_of(const TestCase& test, const std::string& track) {
+    const SubdivisionSpec& spec = subdivision_spec(test);
+    Task task = make_task(test, track);
+    set_subdivision_task(task, {std::string(spec.scheme->name), spec.settings});
+    return task;
   }
 };
 

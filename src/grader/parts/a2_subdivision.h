@@ -6,6 +6,8 @@
 // a2_subdivision.cpp, the tests a2_subdivision_catalog.cpp and
 // reference/grading/a2_subdivision_hidden.cpp.
 
+#include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -21,6 +23,7 @@ namespace dgp::grader {
 struct TestCase;
 struct Expected;
 struct Verdict;
+enum class TestKind;
 
 // What an A2 test holds beside the framework's TestCase fields.
 struct SubdivisionSpec {
@@ -75,5 +78,19 @@ std::optional<Mesh> subdivision_previous_level(const TestCase& test, const Mesh&
 // from (for the rule), when known [O(V + H + F)].
 Verdict judge_subdivision(const TestCase& test, const Mesh& expected, const Mesh* previous,
                           const SubdivisionResult& yours, const Mesh& your_mesh);
+
+// Shorthands for catalog entries (a2_subdivision_catalog.cpp,
+// reference/grading/a2_subdivision_hidden.cpp).
+namespace entries {
+// A test of `scheme` (linear_subdivide, ...) with `settings` ("levels=2") on `mesh`.
+TestCase subdivision_test(std::string id, std::string title, TestKind kind, double points,
+                          std::string_view scheme, std::vector<std::string> settings,
+                          std::function<Mesh(std::uint64_t seed)> mesh);
+// A closed triangle mesh whose two poles have valence n; a closed prism of two n-gons
+// (parts/a2_subdivision_catalog.cpp).
+Mesh bipyramid(int n);
+Mesh prism(int n);
+
+}  // namespace entries
 
 }  // namespace dgp::grader

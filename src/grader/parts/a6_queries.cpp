@@ -4,13 +4,15 @@
 #include "grader/parts/a6_queries.h"
 
 #include <exception>
+#include <iostream>
 
 #include "grader/expected.h"
-#include "grader/judge.h"
 #include "grader/part.h"
+#include "grader/parts/a6_queries_judge.h"
 #include "grader/parts/parts.h"
-#include "grader/timing.h"
+#include "grader/runner.h"
 #include "mesh/errors.h"
+#include "mesh/text.h"
 
 namespace dgp::grader {
 namespace {
@@ -27,17 +29,31 @@ class QueriesGrader final : public PartGrader {
     const QueriesTask payload{spec.make_queries(input, test.seed)};
     Task task = make_task(test, context.track);
     set_queries_task(task, payload);
-    write_task(task, context.folder / "task.json");
     ResultBundle bundle;
-    if (auto failed = context.receive(payload.queries.size(), bundle, nullptr)) return *failed;
+    if (auto failed = send_task(task, context, payload.queries.size(), bundle)) return *failed;
     QueriesResult yours;
     try {
       yours = queries_result(bundle.result, payload.queries.size() + 1);
     } catch (const IOError& error) {
-      return {false, "garbled result",
-              std::string("the runner's result cannot be read: ") + error.what()};
+      return garbled_result(error);
     }
     return judge_queries(test, input, payload.queries, yours);
+  }
+
+  // The test's queries answered by the track in this process, judged like the grader.
+  ReplayVerdict replay(const TestCase& test, const Mesh& input,
+                       const ReplayContext& context) const override {
+    const QueriesTask payload{query_spec(test).make_queries(input, test.seed)};
+    Task task = make_task(test, context.track);
+    set_queries_task(task, payload);
+    write_task(task, context.dir / "task.json");
+    Mesh mesh = input;
+    const QueriesResult result = queries_result(execute_task(task, mesh), payload.queries.size());
+    print_replay_heading(test, context.input_path);
+    std::cout << "answered " << result.answers.size() << " of " << payload.queries.size()
+              << " queries\n";
+    return {print_replay_verdict(judge_queries(test, input, payload.queries, result)),
+            context.input_path};
   }
 };
 

@@ -2,13 +2,14 @@
 // against the framework's queries; hidden tests in reference/grading/a6_queries_hidden.cpp. A6 is
 // worth 50 points with its hidden tests (40 visible).
 
+#include "grader/parts/a6_queries_catalog.h"
+
 #include <algorithm>
 #include <cmath>
 #include <random>
 
 #include <glm/geometric.hpp>
 
-#include "grader/catalog_helpers.h"
 #include "mesh/builder.h"
 #include "mesh/geometry.h"
 #include "mesh/primitives.h"

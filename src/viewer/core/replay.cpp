@@ -4,7 +4,7 @@
 #include <mutex>
 #include <stdexcept>
 
-#include "grader/runner_ops.h"
+#include "grader/parts/a1_local_ops_run_operation.h"
 
 namespace dgp::viewer {
 

@@ -1,4 +1,4 @@
-#include "grader/runner_ops.h"
+#include "grader/parts/a1_local_ops_run_operation.h"
 
 #include <exception>
 #include <sstream>

@@ -4,21 +4,14 @@
 
 #include <optional>
 
-#include "grader/judge.h"
-#include "grader/runner_ops.h"
+#include "grader/parts/a1_local_ops_judge.h"
+#include "grader/parts/a1_local_ops_run_operation.h"
 #include "mesh/compare.h"
 #include "mesh/geometry.h"
 #include "mesh/validate.h"
 
 namespace dgp::grader {
 namespace {
-
-constexpr std::size_t kShownViolations = 3;
-
-std::string counts(const Mesh& mesh) {
-  return std::to_string(mesh.n_vertices()) + " vertices, " + std::to_string(mesh.n_edges()) +
-         " edges and " + std::to_string(mesh.n_faces()) + " faces";
-}
 
 bool is_live(const Mesh& mesh, ElementKind kind, Index i) {
   return i < mesh.slots(kind) && !mesh.is_erased(kind, i);
@@ -82,27 +75,7 @@ Anchors choose_anchors(const Mesh& yours, const Mesh& expected, const Outcome* y
   return anchors;
 }
 
-std::string violations(const ValidationReport& report) {
-  std::string text = "your mesh is invalid (" + std::to_string(report.total) +
-                     (report.total == 1 ? " violation" : " violations") + "); the first:";
-  for (std::size_t k = 0; k < report.violations.size() && k < kShownViolations; ++k)
-    text += "\n  " + report.violations[k].to_string();
-  return text;
-}
-
 }  // namespace
-
-std::optional<Verdict> whole_mesh_problem(const Mesh& your_mesh, const Mesh& expected_mesh) {
-  if (const ValidationReport report = validate(your_mesh); !report.ok())
-    return Verdict{false, "invalid mesh", violations(report)};
-  if (your_mesh.n_vertices() != expected_mesh.n_vertices() ||
-      your_mesh.n_edges() != expected_mesh.n_edges() ||
-      your_mesh.n_faces() != expected_mesh.n_faces())
-    return Verdict{
-        false, "mesh differs",
-        "your mesh has " + counts(your_mesh) + "; the reference's has " + counts(expected_mesh)};
-  return std::nullopt;
-}
 
 Verdict judge_mesh(const TestCase& test, const Mesh& your_mesh, const Mesh& expected_mesh,
                    const Outcome* your_last, const Outcome* expected_last) {

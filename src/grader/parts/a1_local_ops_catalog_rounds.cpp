@@ -4,8 +4,8 @@
 
 #include <algorithm>
 
-#include "grader/catalog_helpers.h"
-#include "grader/runner_ops.h"
+#include "grader/parts/a1_local_ops_catalog.h"
+#include "grader/parts/a1_local_ops_run_operation.h"
 #include "mesh/builder.h"
 #include "mesh/geometry.h"
 #include "mesh/soup.h"

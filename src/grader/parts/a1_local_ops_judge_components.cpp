@@ -4,8 +4,8 @@
 
 #include <numeric>
 
-#include "grader/judge.h"
-#include "grader/runner_ops.h"
+#include "grader/parts/a1_local_ops_judge.h"
+#include "grader/parts/a1_local_ops_run_operation.h"
 #include "mesh/builder.h"
 #include "mesh/compare.h"
 #include "mesh/geometry.h"

@@ -2,7 +2,7 @@
 // reference's is told in plain words, and legitimate differences (another v.halfedge(),
 // another numbering) are not charged.
 
-#include "grader/judge.h"
+#include "grader/parts/a1_local_ops_judge.h"
 
 #include <catch2/catch.hpp>
 

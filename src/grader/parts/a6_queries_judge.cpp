@@ -2,13 +2,14 @@
 // queries (src/query: closest_point.h, ray.h, bvh.h), which are in the student release too,
 // so hidden and visible A6 tests are judged the same way in every tree, without files.
 
+#include "grader/parts/a6_queries_judge.h"
+
 #include <cmath>
 #include <optional>
 #include <sstream>
 
 #include <glm/geometric.hpp>
 
-#include "grader/judge.h"
 #include "mesh/geometry.h"
 #include "query/bvh.h"
 #include "query/closest_point.h"

@@ -1,7 +1,7 @@
-#include "grader/refusal_rules.h"
+#include "grader/parts/a1_local_ops_refusal_rules.h"
 
+#include "grader/parts/a1_local_ops_run_operation.h"
 #include "grader/runner.h"
-#include "grader/runner_ops.h"
 
 namespace dgp::grader {
 

@@ -1,12 +1,13 @@
 #pragma once
-// Where a failed local-operations test first went wrong, for `dgp replay`: the operation
-// to stop before, in the viewer and in the mesh it writes.
+// Part A1's `dgp replay` (PartGrader::replay), and where a failed local-operations test
+// first went wrong: the operation to stop before, in the viewer and in the mesh it writes.
 
 #include <cstddef>
 #include <functional>
 
 #include "grader/catalog.h"
 #include "grader/expected.h"
+#include "grader/part.h"
 #include "grader/protocol.h"
 
 namespace dgp::grader {
@@ -27,5 +28,11 @@ std::size_t failing_operation(const Expected& expected, const LocalOpsResult& re
 // Whether the meshes after operations 0..k of `task`, run on the task's track and on the
 // reference, differ as the judge compares meshes [O(k * V) plus the comparison].
 bool meshes_differ_after(const TestCase& test, const Task& task, const Mesh& input, std::size_t k);
+
+// The test's operations run by context.track in this process and judged like the grader;
+// a failed test also writes DIR/ID.before.obj (the mesh before the failing operation) and
+// DIR/ID.view.json, the scene that replays the operations up to there (its view_path).
+ReplayVerdict replay_local_ops(const TestCase& test, const Mesh& input,
+                               const ReplayContext& context);
 
 }  // namespace dgp::grader

@@ -2,7 +2,7 @@
 
 #include <glm/common.hpp>
 
-#include "grader/judge.h"
+#include "grader/parts/a6_queries_judge.h"
 
 namespace dgp::grader {
 namespace {

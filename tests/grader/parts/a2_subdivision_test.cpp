@@ -3,7 +3,10 @@
 // the judge tells a connectivity mistake from a position mistake, naming the vertex, its
 // old neighbours and its rule.
 
+#include "grader/parts/a2_subdivision.h"
+
 #include <algorithm>
+#include <fstream>
 #include <map>
 #include <set>
 
@@ -14,8 +17,8 @@
 #include "grader/expected.h"
 #include "grader/grade.h"
 #include "grader/judge.h"
-#include "grader/parts/a2_subdivision.h"
 #include "grader/runner.h"
+#include "handout_table.h"
 #include "mesh/errors.h"
 #include "mesh/primitives.h"
 
@@ -198,6 +201,40 @@ TEST_CASE("A2 judge: another connectivity, or a run that did not finish, fails b
   CHECK(verdict.reason == "not implemented");
   CHECK(contains(verdict.details, "loop_subdivide is not implemented yet (handout A2 §4)"));
   CHECK(judged(r, r.input).reason == "mesh differs");  // the input itself: other counts
+}
+
+// An A2 test's settings are valid for its scheme (functions.h check_settings).
+bool valid_settings(const TestCase& test) {
+  const SubdivisionSpec& spec = subdivision_spec(test);
+  check_settings(*spec.scheme, spec.settings);
+  return true;
+}
+
+TEST_CASE("the A2 handout's table of graded tests is the catalog's visible A2 tests",
+          "[grader][catalog][handout]") {
+  std::vector<std::string> expected;
+  for (const TestCase& test : catalog()) {
+    if (test.assignment == "A2" && test.visibility == Visibility::Visible)
+      expected.push_back("| `" + test.id + "` | " + points_text(test.points) + " | " + test.title +
+                         " |");
+  }
+  REQUIRE(expected.size() >= 12);
+  const std::vector<std::string> rows = handout_rows("A2-subdivision.md");
+  for (std::size_t k = 0; k < std::max(rows.size(), expected.size()); ++k) {
+    INFO("row " << k + 1 << " of the table in handouts/A2-subdivision.md §7");
+    CHECK((k < rows.size() ? rows[k] : "(missing)") ==
+          (k < expected.size() ? expected[k] : "(none: the catalog has no more)"));
+  }
+}
+
+TEST_CASE("A2 catalog: every test names an A2 scheme with settings it accepts",
+          "[grader][catalog]") {
+  for (const TestCase& test : catalog()) {
+    if (!is_subdivision_test(test)) continue;
+    INFO(test.id);
+    CHECK(subdivision_spec(test).scheme->part() == "A2");
+    CHECK(valid_settings(test));
+  }
 }
 
 }  // namespace dgp::grader

@@ -1,7 +1,7 @@
-// dgp replay's failing step (grader/replay_step.h): the first outcome that differs, else
-// the first operation after which the mesh differs from the reference's.
+// dgp replay's failing step (grader/parts/a1_local_ops_replay.h): the first outcome that differs,
+// else the first operation after which the mesh differs from the reference's.
 
-#include "grader/replay_step.h"
+#include "grader/parts/a1_local_ops_replay.h"
 
 #include <catch2/catch.hpp>
 

@@ -1,8 +1,8 @@
-// The refusal rules the feedback names (grader/refusal_rules.h): one table, and a hidden
-// classifier that names a rule exactly when the reference refuses, so "expected a refusal
+// The refusal rules the feedback names (grader/parts/a1_local_ops_refusal_rules.h): one table, and
+// a hidden classifier that names a rule exactly when the reference refuses, so "expected a refusal
 // (rule 3: the link condition)" is never a guess.
 
-#include "grader/refusal_rules.h"
+#include "grader/parts/a1_local_ops_refusal_rules.h"
 
 #include <map>
 #include <random>
@@ -11,7 +11,7 @@
 
 #include "assignment/track.h"
 #include "grader/generators.h"
-#include "grader/judge.h"
+#include "grader/parts/a1_local_ops_judge.h"
 #include "grader/runner.h"
 #include "mesh/primitives.h"
 

@@ -11,7 +11,7 @@
 #include "grader/catalog.h"
 #include "grader/expected.h"
 #include "grader/grade.h"
-#include "grader/judge.h"
+#include "grader/parts/a6_queries_judge.h"
 #include "grader/runner.h"
 
 namespace dgp::grader {
@@ -232,6 +232,15 @@ TEST_CASE("A6 timing: the judge times naive and BVH runs itself", "[grader][A6][
         std::string::npos);
   CHECK(test.output.find("(CPU time measured by the judge: 100 naive queries") !=
         std::string::npos);
+}
+
+TEST_CASE("A6 catalog: every test draws queries on its input", "[grader][catalog]") {
+  for (const TestCase& test : catalog()) {
+    if (!is_query_test(test)) continue;
+    INFO(test.id);
+    REQUIRE(bool(query_spec(test).make_queries));
+    CHECK_FALSE(query_spec(test).make_queries(make_input(test), test.seed).empty());
+  }
 }
 
 }  // namespace dgp::grader

@@ -1,0 +1,23 @@
+#pragma once
+// Part A6's shorthands for catalog entries (a6_queries_catalog.cpp,
+// reference/grading/a6_queries_hidden.cpp).
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "grader/catalog_helpers.h"
+#include "grader/parts/a6_queries.h"
+
+namespace dgp::grader::entries {
+
+// A query test; `queries` draws its items on the input with the test's seed.
+using QueryMaker = std::function<std::vector<QueryItem>(const Mesh& input, std::uint64_t seed)>;
+TestCase query_test(std::string id, std::string title, TestKind kind, double points, MeshMaker mesh,
+                    QueryMaker queries);
+// `count` queries of `kind` (Mesh or Bvh) on `mesh`: a third random points in 1.5 times its
+// box, a third at vertices, a third on edges (parts/a6_queries_catalog.cpp).
+std::vector<QueryItem> mesh_point_queries(QueryKind kind, const Mesh& mesh, std::uint64_t seed,
+                                          std::size_t count);
+
+}  // namespace dgp::grader::entries
