@@ -1,7 +1,8 @@
-// Which contract rule refuses an operation (src/grader/parts/a1_local_ops_refusal_rules.h), for the
-// judge's feedback. Hidden like the reference: the conditions are the solution's. Each check
-// mirrors a numbered rule of src/assignment/local_ops.h; refusal_rules_test checks that
-// this names a rule exactly when the reference refuses.
+// Which contract rule refuses an operation (src/grader/parts/a1_local_ops_refusal_rules.h),
+// for the judge's feedback. Hidden like the reference: the conditions are the solution's.
+// Each check mirrors a numbered rule of src/assignment/local_ops.h;
+// a1_local_ops_refusal_rules_test checks that this names a rule exactly when the reference
+// refuses.
 #include <vector>
 
 #include "grader/parts/a1_local_ops_refusal_rules.h"

@@ -170,4 +170,10 @@ TEST_CASE("handle-choice rounds: a face operation's neighbours and corners rotat
                                       "neighbour stores the twin", "corner stores h"});
 }
 
+TEST_CASE("points: A1 is 100, its extra credit A1x 15", "[grader][catalog]") {
+  if (!has_hidden_tests()) return;  // the student release holds the visible share only
+  CHECK(assignment_points("A1") == Approx(100));
+  CHECK(assignment_points("A1x") == Approx(15));
+}
+
 }  // namespace dgp::grader

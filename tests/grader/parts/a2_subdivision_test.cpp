@@ -237,4 +237,8 @@ TEST_CASE("A2 catalog: every test names an A2 scheme with settings it accepts",
   }
 }
 
+TEST_CASE("points: A2 is 65, 50 of them visible", "[grader][catalog]") {
+  CHECK(assignment_points("A2") == Approx(has_hidden_tests() ? 65 : 50));
+}
+
 }  // namespace dgp::grader

@@ -1,5 +1,6 @@
 #pragma once
-// A handout's table of graded tests, for the parts' tests that keep it equal to the catalog.
+// What the parts' catalog tests share: a handout's table of graded tests (kept equal to
+// the catalog) and an assignment's total points.
 
 #include <fstream>
 #include <sstream>
@@ -7,6 +8,8 @@
 #include <vector>
 
 #include <catch2/catch.hpp>
+
+#include "grader/catalog.h"
 
 namespace dgp::grader {
 
@@ -31,6 +34,13 @@ inline std::string points_text(double points) {
   std::ostringstream out;
   out << points;
   return out.str();
+}
+
+// The total of `assignment` in the catalog (points_per_assignment).
+inline double assignment_points(const std::string& assignment) {
+  for (const AssignmentPoints& total : points_per_assignment(catalog()))
+    if (total.assignment == assignment) return total.points;
+  return 0;
 }
 
 }  // namespace dgp::grader
