@@ -1,6 +1,6 @@
 #pragma once
 // Shorthands for defining catalog entries (parts/*_catalog.cpp, reference/grading/*.cpp)
-// that every part may use; a part's own shorthands are in its header (parts/P.h).
+// that every part may use; a part's own are in its headers (parts/P.h or parts/P_catalog.h).
 
 #include <string>
 #include <utility>

@@ -9,7 +9,6 @@
 #include "grader/runner.h"
 #include "mesh/builder.h"
 #include "mesh/errors.h"
-#include "mesh/geometry.h"
 #include "mesh/soup.h"
 
 namespace dgp::grader {

@@ -1,5 +1,6 @@
 #pragma once
-// Expected results: the operations of a test and what the reference does with them. In
+// Expected results: what the reference does with a test, computed by the test's part
+// (PartGrader::expected: A1's operations and outcomes, A2's mesh, nothing for A6). In
 // the instructor's tree they are computed by running the reference in the judge; the
 // expected results of visible tests are also stored as files (tests/expected/ID.json,
 // written by `dgp grade --regenerate-expected`), so a student tree without reference/
@@ -15,9 +16,9 @@
 namespace dgp::grader {
 
 struct Expected {
-  std::vector<OperationSpec> operations;
-  std::vector<Outcome> outcomes;  // the reference's, one per operation
-  Mesh mesh;                      // the reference's result (packed when read from a file)
+  std::vector<OperationSpec> operations;  // A1's (the file format keeps them for every part)
+  std::vector<Outcome> outcomes;          // the reference's, one per operation
+  Mesh mesh;                              // the reference's result (packed when read from a file)
 };
 
 // True when the reference track is linked into this program.
