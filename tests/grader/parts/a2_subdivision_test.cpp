@@ -241,4 +241,28 @@ TEST_CASE("points: A2 is 65, 50 of them visible", "[grader][catalog]") {
   CHECK(assignment_points("A2") == Approx(has_hidden_tests() ? 65 : 50));
 }
 
+TEST_CASE("A2 judge: the levels come from the scheme's options schema", "[grader][A2][judge]") {
+  const auto test = [](std::vector<std::string> settings) {
+    return entries::subdivision_test("A2.linear.levels", "levels", TestKind::Easy, 1,
+                                     "linear_subdivide", std::move(settings),
+                                     [](std::uint64_t) { return cube(); });
+  };
+  const Mesh input = cube();
+  SECTION("no setting: the default, one level, starts from the input") {
+    const std::optional<Mesh> previous = subdivision_previous_level(test({}), input);
+    REQUIRE(previous);
+    CHECK(previous->n_faces() == 6);
+  }
+  SECTION("levels=2: the last level starts from one level of the reference") {
+    const std::optional<Mesh> previous = subdivision_previous_level(test({"levels=2"}), input);
+    REQUIRE(previous);
+    CHECK(previous->n_faces() == 24);
+  }
+  SECTION("a value the schema refuses is bad input, naming the option") {
+    CHECK_THROWS_WITH(subdivision_previous_level(test({"levels=two"}), input),
+                      Catch::Contains("levels"));
+    CHECK_THROWS_AS(subdivision_previous_level(test({"levels=two"}), input), InvalidInput);
+  }
+}
+
 }  // namespace dgp::grader
