@@ -1,6 +1,7 @@
 #pragma once
 // Input generators for the catalog: primitives, scenes, jittered meshes, small hand-made
-// meshes for refusal cases, operation choosers, and seeded random operation sequences.
+// meshes for refusal cases, edge predicates. A1's operation choosers and random sequences
+// are parts/a1_local_ops_generators.h.
 
 #include <cstdint>
 #include <functional>
@@ -9,7 +10,6 @@
 
 #include "assignment/track.h"
 #include "grader/catalog.h"
-#include "grader/parts/a1_local_ops.h"
 
 namespace dgp::grader {
 
@@ -48,26 +48,9 @@ Mesh hexagon_with_outer_chord();
 // The mesh as the runner will read it from an OBJ file: packed, rebuilt from its soup.
 Mesh canonical(const Mesh& mesh);
 
-// Operation choosers: `op` on the edge (or the face left of the halfedge) that satisfies
-// `accept`, picked by `seed` among all that do. \throw InvalidInput when none does.
-OperationSpec edge_operation(LocalOp op, const Mesh& mesh, std::uint64_t seed,
-                             const std::function<bool(Edge)>& accept);
-OperationSpec face_operation(LocalOp op, const Mesh& mesh, std::uint64_t seed,
-                             const std::function<bool(Halfedge)>& accept);
-// The operation on the halfedge between the vertices at soup indices a and b of `mesh`.
-OperationSpec operation_between(LocalOp op, const Mesh& mesh, Index a, Index b);
-
 // Edge predicates.
 bool is_interior_edge(Edge e);  // not boundary, neither endpoint on the boundary
 bool touches_boundary(Edge e);  // interior edge with an endpoint on the boundary
 bool is_boundary_edge(Edge e);
-
-// Draws `sequence.count` operations on `input` by running them on a copy with `track`
-// (the reference): each addresses an element that exists when it runs.
-std::vector<OperationSpec> random_operations(const Mesh& input, const RandomSequence& sequence,
-                                             std::uint64_t seed, const Track& track);
-
-// The extrude offset for face f: a tenth of its mean edge length along its normal.
-glm::dvec3 extrude_offset(Face f);
 
 }  // namespace dgp::grader

@@ -8,8 +8,8 @@
 #include <exception>
 
 #include "grader/expected.h"
-#include "grader/generators.h"
 #include "grader/part.h"
+#include "grader/parts/a1_local_ops_generators.h"
 #include "grader/parts/a1_local_ops_judge.h"
 #include "grader/parts/a1_local_ops_replay.h"
 #include "grader/parts/parts.h"

@@ -9,6 +9,7 @@
 
 #include "grader/catalog_helpers.h"
 #include "grader/parts/a1_local_ops.h"
+#include "grader/parts/a1_local_ops_generators.h"
 
 namespace dgp::grader::entries {
 
