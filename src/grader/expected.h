@@ -1,5 +1,6 @@
 #pragma once
-// Expected results: the operations of a test and what the reference does with them. In
+// Expected results: what the reference does with a test, computed by the test's part
+// (PartGrader::expected: A1's operations and outcomes, A2's mesh, nothing for A6). In
 // the instructor's tree they are computed by running the reference in the judge; the
 // expected results of visible tests are also stored as files (tests/expected/ID.json,
 // written by `dgp grade --regenerate-expected`), so a student tree without reference/
@@ -15,9 +16,9 @@
 namespace dgp::grader {
 
 struct Expected {
-  std::vector<OperationSpec> operations;
-  std::vector<Outcome> outcomes;  // the reference's, one per operation
-  Mesh mesh;                      // the reference's result (packed when read from a file)
+  std::vector<OperationSpec> operations;  // A1's (the file format keeps them for every part)
+  std::vector<Outcome> outcomes;          // the reference's, one per operation
+  Mesh mesh;                              // the reference's result (packed when read from a file)
 };
 
 // True when the reference track is linked into this program.
@@ -26,20 +27,11 @@ bool reference_available();
 // The test's input mesh, as the runner will read it back from the input file.
 Mesh make_input(const TestCase& test);
 
-// The absolute distance within which the runner finds a vertex by position: 1e-7 of the
-// input's bounding-box diagonal.
-double locate_tolerance(const Mesh& input);
-
 // The runner's task for `test` on `track`, without the part's payload.
 Task make_task(const TestCase& test, const std::string& track);
-// An A1 task for `test` on `track`, with the given operations.
-Task make_task(const TestCase& test, const Mesh& input, std::vector<OperationSpec> operations,
-               const std::string& track);
 
-// Draws the operations (fixed, or a random sequence run on the reference) and runs the
-// reference on them; empty for an A6 query test (judged by judge_queries, its file only
-// fingerprints the input, as for any test of another part). \throw Error when the
-// reference is not linked or fails.
+// The reference's expected results for `test`, from its part (PartGrader::expected).
+// \throw Error when the reference is not linked or fails.
 Expected compute_expected(const TestCase& test, const Mesh& input);
 
 // The stored expected results of `test` in `dir`. \throw IOError when missing, unreadable or
