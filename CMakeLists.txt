@@ -36,6 +36,12 @@ if(DGP_SANITIZE)
                          -Wno-maybe-uninitialized)
   target_link_options(dgp_options INTERFACE -fsanitize=address,undefined)
 endif()
+# mold (Debian package mold) links the many test and runner programs, and each graded
+# submission's runner, several times faster than GNU ld; without it, the default linker.
+find_program(DGP_MOLD mold)
+if(DGP_MOLD)
+  target_link_options(dgp_options INTERFACE -fuse-ld=mold)
+endif()
 
 # OpenMesh is a cross-check and test dependency only, never one of the student API.
 if(DGP_BUILD_TESTS OR DGP_BUILD_CROSSCHECK)

@@ -10,6 +10,9 @@ add_executable(dgp
 )
 target_link_libraries(dgp PRIVATE dgp_mesh dgp_assignment dgp_student CLI11::CLI11
                       nlohmann_json::nlohmann_json)
+# One compile for the whole command (two batches, one per core) instead of one per file:
+# each file instantiated CLI11's and nlohmann/json's inline code again (8 s a file).
+set_target_properties(dgp PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 7)
 # The instructor's tree also has the reference side; the student release does not.
 if(TARGET dgp_reference)
   target_link_libraries(dgp PRIVATE dgp_reference)

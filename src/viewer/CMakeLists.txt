@@ -53,6 +53,13 @@ target_link_libraries(dgp-view PRIVATE dgp_viewer_gl CLI11::CLI11 ${dgp_viewer_t
 add_executable(dgp-view-bench bench/viewer_step.cpp)
 target_link_libraries(dgp-view-bench PRIVATE dgp_viewer_core ${dgp_viewer_tracks})
 
+# The asan preset runs no test of the window programs (no pixel tests): there they and the
+# GL layer are built only when named (cmake --build --preset asan --target dgp-view).
+option(DGP_VIEWER_APPS "Build dgp-view and dgp-view-bench as part of the whole build" ON)
+if(NOT DGP_VIEWER_APPS)
+  set_target_properties(dgp_viewer_gl dgp-view dgp-view-bench PROPERTIES EXCLUDE_FROM_ALL ON)
+endif()
+
 # `dgp replay TEST-ID --view` opens the replayed input here. Not a dependency of dgp:
 # grading (./lab) builds no viewer; a full build (./lab build) does.
 if(TARGET dgp)

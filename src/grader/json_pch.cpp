@@ -1,0 +1,1 @@
+// Compiles the precompiled <nlohmann/json.hpp> that the grader libraries reuse (CMakeLists.txt).
