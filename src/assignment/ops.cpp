@@ -104,7 +104,7 @@ class Ops::Recorder final : public MeshObserver {
   std::vector<VertexImage> vertices_before_;
   std::vector<Index> faces_before_;
   detail::TouchedList direct_;
-  bool direct_whole_mesh_ = false;             // a garbage collection ran among the direct writes
+  bool direct_whole_mesh_ = false;             // a garbage collection or an assignment among them
   detail::TouchedList connectivity_;           // the direct writes of records other than positions
   bool collected_ = false, replaced_ = false;  // garbage collection, assignment among them
 };
