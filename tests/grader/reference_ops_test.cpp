@@ -83,7 +83,8 @@ TEST_CASE(
     threw += contains(test.output,
                       "track reference has no loop_subdivide (this program links "
                       "only its local operations)");
-    crashed += contains(test.reason, "SIGSEGV");
+    // SIGSEGV; in the ASan build the sanitizer reports the SEGV and exits instead.
+    crashed += contains(test.reason, "SIGSEGV") || contains(test.output, "AddressSanitizer: SEGV");
   }
   CHECK(threw > 0);    // one level: through the registry, a clear error
   CHECK(crashed > 0);  // two levels: the null member, a crash of the runner only
