@@ -26,5 +26,8 @@ Command add_replay_command(CLI::App& app);  // dgp replay TEST-ID [-o DIR]
 #ifdef DGP_HAVE_GRADE_ALL
 Command add_grade_all_command(CLI::App& app);  // dgp grade-all DIR -j N --csv FILE
 #endif
+#ifdef DGP_HAVE_RELEASE
+Command add_release_command(CLI::App& app);  // dgp release student|autograder --out ...
+#endif
 
 }  // namespace dgp::cli

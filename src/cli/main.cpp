@@ -63,6 +63,9 @@ int parse_and_run(int argc, char** argv) {
 #ifdef DGP_HAVE_GRADE_ALL
   commands.push_back(dgp::cli::add_grade_all_command(app));
 #endif
+#ifdef DGP_HAVE_RELEASE
+  commands.push_back(dgp::cli::add_release_command(app));
+#endif
   if (const std::string error = unknown_subcommand(argc, argv, commands); !error.empty()) {
     dgp::cli::print_error(error);
     return dgp::cli::kBadInput;
