@@ -37,6 +37,7 @@ endif()
 add_subdirectory(grader)
 # The instructor's releases: they need the grader and the reference (not in a student tree).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/release/CMakeLists.txt AND TARGET dgp_grader
+   AND TARGET dgp_grader_sandbox
    AND TARGET dgp_reference)
   add_subdirectory(release)
 endif()

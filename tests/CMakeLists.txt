@@ -93,6 +93,10 @@ if(TARGET dgp_viewer_core AND TARGET dgp_reference)
   add_subdirectory(viewer)
 endif()
 include(${CMAKE_CURRENT_SOURCE_DIR}/query/tests.cmake OPTIONAL)
+# The instructor's releases: not in a student tree (no src/release/ there).
+if(TARGET dgp_release)
+  add_subdirectory(release)
+endif()
 
 # The reference-vs-OpenMesh cross-check (label "crosscheck": ctest -L crosscheck).
 if(TARGET dgp_crosscheck)

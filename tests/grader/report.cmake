@@ -16,8 +16,9 @@ if(TARGET dgp_grader_batch)
   target_link_libraries(grade_all_test PRIVATE dgp_grader_batch nlohmann_json::nlohmann_json)
 endif()
 
-# The deliberately broken reference variants (instructor tree only): variants/build.cmake.
-include(${CMAKE_CURRENT_SOURCE_DIR}/variants/build.cmake)
+# The deliberately broken reference variants (instructor tree only: the student release has
+# no variants/, they quote the reference): variants/build.cmake.
+include(${CMAKE_CURRENT_SOURCE_DIR}/variants/build.cmake OPTIONAL)
 
 # dgp grade-all end to end, with the real grader and intake (the stubs, a zip, a broken
 # submission).

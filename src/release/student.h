@@ -1,0 +1,84 @@
+#pragma once
+// `dgp release student --out DIR`: the students' starter tree, written from the last commit
+// of the instructor's tree, then checked in a scratch copy (student_check.cpp, leaks.h).
+// The parts come from the framework's tables (assignment_functions(), the catalog) and the
+// files of student/, so a new part joins the release with no change here.
+
+#include <filesystem>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace dgp::release {
+
+// What becomes of the parts not chosen with --assignments.
+enum class OthersMode {
+  Absent,   // their handouts and scenes are left out (their stub file stays: see README)
+  Present,  // shipped like the chosen ones
+};
+
+struct StudentReleaseOptions {
+  std::filesystem::path out;
+  std::vector<std::string> assignments;  // "A1", "A6"; empty: every part
+  OthersMode others = OthersMode::Absent;
+  bool force = false;            // write into a non-empty DIR (its old content is removed)
+  bool skip_build = false;       // leak checks on the files only: no build, no graded run
+  bool full_check = false;       // also `./lab test` in the scratch copy (a second full build)
+  std::filesystem::path grader;  // the dgp that grades the stubs (the command: itself)
+};
+
+// One assignment function of the framework's list, and its part ("flip_edge", "A1").
+struct PartFunction {
+  std::string name;
+  std::string assignment;
+};
+// One test of the instructor's catalog (hidden ones included).
+struct CatalogTest {
+  std::string id;          // "A1.flip.interior"
+  std::string assignment;  // "A1", or "A1x" for its extra credit
+  bool visible = true;
+};
+
+// What a release is made from: a git work tree and the tables of its framework.
+struct ReleaseSource {
+  std::filesystem::path tree;
+  std::vector<PartFunction> functions;
+  std::vector<CatalogTest> tests;
+};
+// The tree this dgp was built from.
+std::filesystem::path instructor_tree();
+// The tree at `tree` with this build's tables: assignment_functions() and the catalog of
+// this (instructor's) build, hidden tests included.
+ReleaseSource instructor_source(const std::filesystem::path& tree);
+
+// One assignment part: its id, its student file (the one defining its functions), whether
+// it was chosen.
+struct ReleasePart {
+  std::string assignment;    // "A2"
+  std::string student_file;  // "student/subdivision.cpp"
+  std::string contract;      // "src/assignment/subdivision.h", "" if there is none
+  std::string handout;       // "handouts/A2-subdivision.md", "" if there is none
+  bool chosen = true;
+};
+
+struct ReleasePlan {
+  std::vector<ReleasePart> parts;
+  std::vector<std::string> files;  // relative paths of the last commit to copy, sorted
+};
+
+// Parts of `source`, in the functions' order. \throw InvalidInput when a function is
+// defined in no student file.
+std::vector<ReleasePart> release_parts(const ReleaseSource& source,
+                                       const std::vector<std::string>& tracked_files);
+
+// The files of the release. \throw InvalidInput for an unknown assignment (naming the
+// known ones).
+ReleasePlan plan_student_release(const ReleaseSource& source, const StudentReleaseOptions& options);
+
+// `dgp release student`: refuses bad input (InvalidInput, exit 2), writes options.out,
+// checks it and prints each step on `log`. Returns 0, or 1 when a check failed (each
+// failure printed, naming the file).
+int make_student_release(const ReleaseSource& source, const StudentReleaseOptions& options,
+                         std::ostream& log);
+
+}  // namespace dgp::release
