@@ -32,7 +32,7 @@ struct ReferenceBody {
 // Every outermost function body of at least `min_tokens` tokens in the C++ files of
 // tree/reference/ [O(size)].
 std::vector<ReferenceBody> reference_bodies(const std::filesystem::path& tree,
-                                            std::size_t min_tokens = 20);
+                                            std::size_t min_tokens = 40);
 
 // Files of `release` that are reference/'s: any path under reference/, or a file whose
 // bytes equal one of instructor_tree/reference/ under another name.

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iterator>
 #include <set>
+#include <sstream>
 #include <string_view>
 
 #include "mesh/errors.h"
@@ -14,27 +15,6 @@
 namespace dgp::release {
 namespace fs = std::filesystem;
 namespace {
-
-// Never in a student tree, whatever the parts.
-struct InstructorOnly {
-  std::string_view prefix;
-  std::string_view why;
-};
-constexpr InstructorOnly kInstructorOnly[] = {
-    {"reference/", "the solutions and the hidden tests"},
-    {"src/release/", "the release tool and its templates"},
-    {"src/cli/cmd_release.cpp", "the release command"},
-    {"tests/release/", "the release tool's tests"},
-    {"tests/grader/variants/", "broken copies of the reference"},
-    {"bench/", "benchmarks of the reference"},
-    {".ci/", "the instructor's CI (the tree carries its own workflow)"},
-    {"README.md", "replaced by the students' README"},
-};
-
-bool instructor_only(const std::string& file) {
-  return std::any_of(std::begin(kInstructorOnly), std::end(kInstructorOnly),
-                     [&](const InstructorOnly& rule) { return file.rfind(rule.prefix, 0) == 0; });
-}
 
 std::string read_text(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -86,6 +66,24 @@ bool absent_part_file(const ReleaseSource& source, const fs::path& tree, const s
                        });
   }
   return false;
+}
+
+// src/release/student_instructor_only.txt of `tree`: its paths and folder prefixes.
+std::vector<std::string> instructor_only_paths(const fs::path& tree) {
+  std::vector<std::string> paths;
+  std::istringstream lines(read_text(tree / "src/release/student_instructor_only.txt"));
+  for (std::string line; std::getline(lines, line);) {
+    std::istringstream words(line);
+    std::string path;
+    if (words >> path && path[0] != '#') paths.push_back(path);
+  }
+  return paths;
+}
+
+bool instructor_only(const std::vector<std::string>& paths, const std::string& file) {
+  return std::any_of(paths.begin(), paths.end(), [&](const std::string& path) {
+    return path.back() == '/' ? file.rfind(path, 0) == 0 : file == path;
+  });
 }
 
 }  // namespace
@@ -151,8 +149,9 @@ ReleasePlan plan_student_release(const ReleaseSource& source,
                   std::find(options.assignments.begin(), options.assignments.end(),
                             part.assignment) != options.assignments.end();
   }
+  const std::vector<std::string> excluded = instructor_only_paths(source.tree);
   for (const std::string& file : tracked) {
-    if (instructor_only(file)) continue;
+    if (instructor_only(excluded, file)) continue;
     const bool dropped =
         options.others == OthersMode::Absent &&
         std::any_of(plan.parts.begin(), plan.parts.end(), [&](const ReleasePart& part) {

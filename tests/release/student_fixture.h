@@ -26,8 +26,9 @@ inline std::string read_text(const fs::path& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-// The reference body the leak checks look for (well over the 20 tokens of a leak).
+// The reference body the leak checks look for (over the 40 tokens of a leak).
 inline const std::string kToyReferenceBody = R"({
+  if (n < 0) return -1;
   int total = 0;
   for (int i = 1; i <= n; ++i) total += i * i + 3 * i;
   return total - n;
@@ -67,6 +68,8 @@ struct ToyTree {
                "## For instructors\n\nSecret notes: `reference/toy.cpp`.\n");
     write_text(tree / "src/release/student_readme.md",
                read_text(fs::path(DGP_SOURCE_DIR) / "src/release/student_readme.md"));
+    write_text(tree / "src/release/student_instructor_only.txt",
+               read_text(fs::path(DGP_SOURCE_DIR) / "src/release/student_instructor_only.txt"));
     write_text(tree / "src/release/student_tree/.github/workflows/classroom.yml", "on: push\n");
     write_text(tree / "src/assignment/toy.h", "int toy_area(int n);\n");
     write_text(tree / "student/toy.cpp",

@@ -132,7 +132,8 @@ TEST_CASE("leak checks: each kind planted in a copy is caught, naming the file",
     CHECK(bodies[0].function == "toy_area");
     CHECK(find_reference_bodies(copy, bodies).empty());
     write_text(copy / "student/toy.cpp",
-               "int toy_area(int n) {\n  int total = 0;  // mine\n  for (int i = 1; i <= n; "
+               "int toy_area(int n) {\n  if (n < 0)\n    return -1;\n  int total = 0;  // mine\n  "
+               "for (int i = 1; i <= n; "
                "++i)\n    total += i * i + 3 * i;\n  /* done */ return total - n;\n}\n");
     write_text(copy / "handouts/T9-toy.md",
                "```cpp\nint f(int n) " + kToyReferenceBody + "\n```\n");
