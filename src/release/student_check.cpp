@@ -136,7 +136,11 @@ int check_student_release(const ReleaseSource& committed, const StudentReleaseOp
                                     scratch.path() / "lab.log");
     if (lab.empty()) lab = stub_results_problems(lab_results, "./lab grade");
     check.step("configures, builds and grades the stubs at 0 (./lab)", lab);
-    check.step("no reference symbol in the built objects", find_reference_symbols(tree / "build"));
+    std::size_t objects = 0;
+    for (const fs::path& file : release_files(tree / "build")) objects += file.extension() == ".o";
+    std::vector<Leak> symbols = find_reference_symbols(tree / "build");
+    if (objects == 0) symbols.push_back({"build/", "holds no object to check"});
+    check.step("no reference symbol in the " + std::to_string(objects) + " built objects", symbols);
   }
   if (options.full_check) {
     check.step("./lab test passes", run_lab(tree, {"test"}, scratch.path() / "lab-test.log"));

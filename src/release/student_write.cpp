@@ -1,6 +1,7 @@
 // `dgp release student`: bad input first (nothing is written), then the tree from the last
 // commit, its README for students, and the checks (student_check.cpp).
 #include <algorithm>
+#include <cctype>
 #include <fstream>
 #include <iterator>
 #include <ostream>
@@ -94,14 +95,23 @@ std::string for_students_only(const std::string& text, const std::string& drop) 
   auto flush = [&] {
     if (!paragraph.empty() && (drop.empty() || paragraph.rfind(drop, 0) != 0)) {
       std::string kept;
-      for (std::size_t begin = 0; begin < paragraph.size();) {
-        std::size_t end = paragraph.find(". ", begin);
-        end = end == std::string::npos ? paragraph.size() : end + 2;
-        const std::string sentence = paragraph.substr(begin, end - begin);
-        if (sentence.find("instructor") == std::string::npos) kept += sentence;
+      for (std::size_t begin = 0; begin < paragraph.size();) {  // sentences and "; " clauses
+        std::size_t end = begin;
+        while (end + 1 < paragraph.size() &&
+               !((paragraph[end] == '.' || paragraph[end] == ';') &&
+                 std::isspace(static_cast<unsigned char>(paragraph[end + 1])))) {
+          ++end;
+        }
+        end = std::min(end + 2, paragraph.size());
+        const std::string clause = paragraph.substr(begin, end - begin);
+        if (clause.find("instructor") == std::string::npos) kept += clause;
         begin = end;
       }
-      result += kept + (kept.empty() || kept.back() == '\n' ? "" : "\n") + "\n";
+      while (!kept.empty() && std::isspace(static_cast<unsigned char>(kept.back())))
+        kept.pop_back();
+      if (!kept.empty() && kept.back() == ';') kept.back() = '.';
+      if (!kept.empty()) kept += '\n';
+      if (!kept.empty()) result += kept + "\n";
     }
     paragraph.clear();
   };
