@@ -143,9 +143,9 @@ std::string parts_table(const ReleasePlan& plan) {
     if (!part.chosen) later += (later.empty() ? "" : ", ") + part.assignment;
   }
   if (!later.empty()) {
-    table += "\n" + later +
-             " come later: their files in `student/` are here only so the framework builds; "
-             "leave them as they are.\n";
+    table += "\nNot released yet: " + later +
+             ". Their files in `student/` are here only so the framework builds; leave them as "
+             "they are.\n";
   }
   return table;
 }

@@ -86,7 +86,7 @@ TEST_CASE("toy part: joins the release and the leak checks with no change to rel
     CHECK(fs::exists(toy.out / "handouts/T9-toy.md"));
     const std::string readme = read_text(toy.out / "README.md");
     CHECK(readme.find("| T8 |") == std::string::npos);
-    CHECK(readme.find("T8 come later") != std::string::npos);
+    CHECK(readme.find("Not released yet: T8.") != std::string::npos);
   }
   SECTION("others present") {
     StudentReleaseOptions options = quick_options(toy.out, toy.fake_grader(0));
