@@ -28,7 +28,8 @@ void write_file(const fs::path& path, const std::string& text) {
   if (!out.flush()) throw Error("cannot write " + path.string());
 }
 
-// The folder must be new or empty (or --force), and never the tree or a folder holding it.
+// The folder must be new or empty (or --force), and never the tree, a folder holding it or
+// one holding files of it.
 void check_out_folder(const StudentReleaseOptions& options, const fs::path& tree) {
   if (options.out.empty()) throw InvalidInput("--out DIR is required");
   if (!fs::exists(options.out)) return;
@@ -39,6 +40,12 @@ void check_out_folder(const StudentReleaseOptions& options, const fs::path& tree
   const fs::path source = fs::canonical(tree);
   if (std::mismatch(out.begin(), out.end(), source.begin(), source.end()).first == out.end()) {
     throw InvalidInput(options.out.string() + " holds the instructor's tree: choose another --out");
+  }
+  const bool in_tree =
+      std::mismatch(source.begin(), source.end(), out.begin(), out.end()).first == source.end();
+  if (in_tree && !run_process({"git", "ls-files", "--", out.string()}, source).output.empty()) {
+    throw InvalidInput(options.out.string() +
+                       " is a folder of the instructor's tree: choose a folder outside it");
   }
   if (!fs::is_empty(options.out) && !options.force) {
     throw InvalidInput(options.out.string() +

@@ -18,7 +18,10 @@ function(dgp_release_cli_test name code stderr)
 endfunction()
 set(release_out ${CMAKE_CURRENT_BINARY_DIR}/never-written)
 dgp_release_cli_test("a non-empty --out is refused" 2 "exists and is not empty.*--force"
-                     release student --out ${CMAKE_CURRENT_SOURCE_DIR})
+                     release student --out ${CMAKE_CURRENT_BINARY_DIR})
+dgp_release_cli_test("a folder of the tree is refused, even with --force" 2
+                     "is a folder of the instructor's tree"
+                     release student --out ${CMAKE_CURRENT_SOURCE_DIR} --force)
 dgp_release_cli_test("an unknown assignment is refused" 2 "unknown assignment 'A42' \\(the parts are A1"
                      release student --out ${release_out} --assignments A1,A42)
 dgp_release_cli_test("an unknown --others is refused" 2 "others"

@@ -188,11 +188,15 @@ TEST_CASE("bad input: refused before anything is written", "[release]") {
     CHECK(make_student_release(toy.source, options, log) == 0);
     CHECK(!fs::exists(toy.out / "keep.txt"));
   }
-  SECTION("the instructor's tree itself, even with --force") {
+  SECTION("the instructor's tree or one of its folders, even with --force") {
     options.out = toy.dir.path();
     options.force = true;
     CHECK_THROWS_AS(make_student_release(toy.source, options, log), InvalidInput);
     CHECK(fs::exists(toy.tree / "reference/toy.cpp"));
+    options.out = toy.tree / "handouts";
+    CHECK_THROWS_WITH(make_student_release(toy.source, options, log),
+                      Catch::Contains("is a folder of the instructor's tree"));
+    CHECK(fs::exists(toy.tree / "handouts/T9-toy.md"));
   }
   SECTION("an unknown assignment") {
     options.assignments = {"T9", "A42"};
