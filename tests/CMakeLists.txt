@@ -93,6 +93,8 @@ if(TARGET dgp_viewer_core AND TARGET dgp_reference)
   add_subdirectory(viewer)
 endif()
 include(${CMAKE_CURRENT_SOURCE_DIR}/query/tests.cmake OPTIONAL)
+# dgp release autograder: the Gradescope bundle (labels release, release_full).
+include(${CMAKE_CURRENT_SOURCE_DIR}/release/autograder.cmake OPTIONAL)
 
 # The reference-vs-OpenMesh cross-check (label "crosscheck": ctest -L crosscheck).
 if(TARGET dgp_crosscheck)

@@ -1,0 +1,21 @@
+# run_autograder's last step: checks the judge's results.json (a score, a tests array)
+# and adds Gradescope's top-level visibility settings (autograder.conf); fails, writing
+# nothing, when the file is not a valid report.
+#   cmake -DIN=judge.json -DOUT=file -DVISIBILITY=v -DSTDOUT_VISIBILITY=v -P finish_results.cmake
+cmake_minimum_required(VERSION 3.22)
+file(SIZE "${IN}" size)
+if(size GREATER 67108864)
+  message(FATAL_ERROR "${IN} is larger than 64 MiB")
+endif()
+file(READ "${IN}" json)
+string(JSON score ERROR_VARIABLE error GET "${json}" score)
+if(error OR NOT score MATCHES "^-?[0-9]+(\\.[0-9]*)?([eE][-+]?[0-9]+)?$")
+  message(FATAL_ERROR "${IN}: no numeric score (${error})")
+endif()
+string(JSON tests_type ERROR_VARIABLE error TYPE "${json}" tests)
+if(error OR NOT tests_type STREQUAL "ARRAY")
+  message(FATAL_ERROR "${IN}: no tests array (${error})")
+endif()
+string(JSON json SET "${json}" visibility "\"${VISIBILITY}\"")
+string(JSON json SET "${json}" stdout_visibility "\"${STDOUT_VISIBILITY}\"")
+file(WRITE "${OUT}" "${json}\n")
