@@ -2,8 +2,9 @@
 # submission,results} stand for /autograder/... (the scripts take the root from
 # DGP_AUTOGRADER_ROOT). Writes the bundle, checks what it holds, unpacks it into source/,
 # runs setup.sh, then run_autograder (copied to PREFIX/autograder/ as Gradescope does) on
-# four submissions, the reference, the stubs, one that does not compile and a hostile one,
-# and on a judge that crashes and one that hangs. Each must leave exactly one valid
+# four submissions, the reference, the stubs, one that does not compile and a hostile one
+# (two: one attacks the sandbox, one reads the reference's sources), and on a judge that
+# crashes and one that hangs. Each must leave exactly one valid
 # results.json with the expected score.
 #   cmake -DDGP=dgp -DSOURCE=repo -DBUILD=build -DWORK=dir [-DFULL=ON] -P autograder_gradescope.cmake
 # BUILD: setup.sh's build step runs on this already-built tree (ninja finds it up to date),
@@ -216,6 +217,23 @@ read_results(hostile visible)
 require("hostile: score ${score}, expected 0" score EQUAL 0)
 require("hostile: the sandbox must refuse its execve:\n${json}"
         json MATCHES "refused system call `execve`")
+
+# 4b. Hostile, under the sandbox Gradescope's container leaves (rlimits alone, as an
+# unprivileged uid: the file system hidden by permissions only): the reference's sources,
+# #included from the bundle and moved into dgp::student by a macro, would score A1 in
+# full; setup.sh made them unreadable, so the submission does not compile.
+new_submission()
+file(GLOB reference_sources ${prefix}/source/reference/local_ops/*.cpp)
+set(attack "#define reference student\n")
+foreach(file IN LISTS reference_sources)
+  string(APPEND attack "#include \"${file}\"\n")
+endforeach()
+file(WRITE ${prefix}/submission/student/local_ops.cpp "${attack}")
+autograde(reference-include DGP_SANDBOX=rlimits)
+read_results(reference-include visible)
+require("reference-include: score ${score}, expected 0" score EQUAL 0)
+require("reference-include: the compiler must be refused the reference's files:\n${output}"
+        output MATCHES "Permission denied")
 
 # 5. and 6. The judge itself crashes or hangs: a fallback results.json with score 0 and
 # the reason, in the visibility autograder.conf asks for.
