@@ -88,6 +88,7 @@ else()
 endif()
 add_subdirectory(cli)
 add_subdirectory(grader)
+add_subdirectory(handouts)
 # The viewer tests step reference runs: instructor tree only.
 if(TARGET dgp_viewer_core AND TARGET dgp_reference)
   add_subdirectory(viewer)

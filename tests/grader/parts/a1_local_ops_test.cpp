@@ -76,24 +76,6 @@ TEST_CASE("the reference refuses every round of a refusal case and no round of a
   }
 }
 
-TEST_CASE("the handout's table of graded tests is the catalog's visible A1 tests",
-          "[grader][catalog][handout]") {
-  std::vector<std::string> expected;
-  for (const TestCase& test : catalog()) {
-    if ((test.assignment == "A1" || test.assignment == "A1x") &&
-        test.visibility == Visibility::Visible)
-      expected.push_back("| `" + test.id + "` | " + points_text(test.points) + " | " + test.title +
-                         " |");
-  }
-  REQUIRE(expected.size() >= 30);
-  const std::vector<std::string> rows = handout_rows("A1-local-operations.md");
-  for (std::size_t k = 0; k < std::max(rows.size(), expected.size()); ++k) {
-    INFO("row " << k + 1 << " of the table in handouts/A1-local-operations.md §7");
-    CHECK((k < rows.size() ? rows[k] : "(missing)") ==
-          (k < expected.size() ? expected[k] : "(none: the catalog has no more)"));
-  }
-}
-
 // The stored halfedges in force when round `op` of a test calls its operation.
 struct RoundState {
   Mesh mesh;

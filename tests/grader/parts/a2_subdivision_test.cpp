@@ -210,23 +210,6 @@ bool valid_settings(const TestCase& test) {
   return true;
 }
 
-TEST_CASE("the A2 handout's table of graded tests is the catalog's visible A2 tests",
-          "[grader][catalog][handout]") {
-  std::vector<std::string> expected;
-  for (const TestCase& test : catalog()) {
-    if (test.assignment == "A2" && test.visibility == Visibility::Visible)
-      expected.push_back("| `" + test.id + "` | " + points_text(test.points) + " | " + test.title +
-                         " |");
-  }
-  REQUIRE(expected.size() >= 12);
-  const std::vector<std::string> rows = handout_rows("A2-subdivision.md");
-  for (std::size_t k = 0; k < std::max(rows.size(), expected.size()); ++k) {
-    INFO("row " << k + 1 << " of the table in handouts/A2-subdivision.md §7");
-    CHECK((k < rows.size() ? rows[k] : "(missing)") ==
-          (k < expected.size() ? expected[k] : "(none: the catalog has no more)"));
-  }
-}
-
 TEST_CASE("A2 catalog: every test names an A2 scheme with settings it accepts",
           "[grader][catalog]") {
   for (const TestCase& test : catalog()) {
