@@ -99,12 +99,21 @@ function(check_result name json status max score)
     endif()
     math(EXPR sum "${sum} + ${test_score}")
   endforeach()
+  if(score STREQUAL "ANY")  # the student's own code: whatever it scores, consistently
+    set(score ${sum})
+    if(sum EQUAL max)
+      set(status pass)
+    else()
+      set(status fail)
+    endif()
+  endif()
   if(NOT version EQUAL 1 OR NOT got_status STREQUAL status OR NOT got_max EQUAL max
      OR NOT sum EQUAL score)
     message(FATAL_ERROR "${name}: expected version 1, status ${status}, ${score}/${max}; got "
                         "version ${version}, status ${got_status}, ${sum}/${got_max}:\n${json}")
   endif()
   message(STATUS "${name}: ${got_status}, ${sum}/${got_max} points in ${tests} tests")
+  set(result_score ${sum} PARENT_SCOPE)
 endfunction()
 
 # The selection's visible points, from the catalog.
@@ -116,10 +125,19 @@ set(max ${CMAKE_MATCH_1})
 
 # A release-like tree grades the visible tests against tests/expected (--expected-files).
 set(grade "[ \"$1\" = grade ] || exit 2\nshift\nexec ${DGP} grade --expected-files --only '${only}'")
-run_step(stubs "${grade} \"$@\"" json log)
-check_result(stubs "${json}" fail ${max} 0)
-if(NOT log MATCHES "\nPoints 0/${max}\n")
-  message(FATAL_ERROR "stubs: the log has no `Points 0/${max}` line:\n${log}")
+# The instructor's tree holds the stubs (0 points); a student release holds the student's
+# own code, which may score anything.
+if(HAVE_REFERENCE)
+  set(stub_score 0)
+  set(stub_status fail)
+else()
+  set(stub_score ANY)
+  set(stub_status ANY)
+endif()
+run_step(student "${grade} \"$@\"" json log)
+check_result(student "${json}" ${stub_status} ${max} ${stub_score})
+if(NOT log MATCHES "\nPoints ${result_score}/${max}\n")
+  message(FATAL_ERROR "student: the log has no `Points ${result_score}/${max}` line:\n${log}")
 endif()
 
 if(HAVE_REFERENCE)
