@@ -28,3 +28,9 @@ add_test(NAME "handouts: contracts are the headers'"
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/handout_contracts.cmake)
 set_tests_properties("handouts: contracts are the headers'" PROPERTIES LABELS handouts)
+
+# --markdown is a form of --list only.
+add_test(NAME "cli: grade --markdown needs --list"
+         COMMAND ${CMAKE_COMMAND} -DDGP=$<TARGET_FILE:dgp> -DARGS=grade|--markdown -DCODE=2
+                 "-DSTDERR=--markdown requires --list" -P ${PROJECT_SOURCE_DIR}/tests/cli/check_dgp.cmake)
+set_tests_properties("cli: grade --markdown needs --list" PROPERTIES LABELS "cli;handouts")
