@@ -7,6 +7,7 @@ add_library(dgp_grader_sandbox
   submission.cpp
   submission_intake.cpp
   submission_compile.cpp
+  submission_reads.cpp
   symbols.cpp
   object_file.cpp
 )
@@ -95,6 +96,7 @@ function(dgp_write_submission_config)
   ${q}manifest${q}: [${manifest}],
   ${q}cxx_flags${q}: [${q}$<JOIN:${cxx_flags};${CMAKE_CXX20_STANDARD_COMPILE_OPTION},${sep}>${q}],
   ${q}include_dirs${q}: [${q}$<JOIN:$<TARGET_PROPERTY:${student},INCLUDE_DIRECTORIES>,${sep}>${q}],
+  ${q}system_include_dirs${q}: [${q}$<JOIN:${CMAKE_CXX_IMPLICIT_INCLUDE_DIRECTORIES},${sep}>${q}],
   ${q}definitions${q}: [${q}$<JOIN:$<TARGET_PROPERTY:${student},COMPILE_DEFINITIONS>,${sep}>${q}],
   ${q}options${q}: [${q}$<JOIN:$<TARGET_PROPERTY:${student},COMPILE_OPTIONS>,${sep}>${q}],
   ${q}student_objects${q}: [${q}$<JOIN:$<TARGET_OBJECTS:${student}>,${sep}>${q}],

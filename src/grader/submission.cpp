@@ -29,8 +29,10 @@ SubmissionBuild build_in(const fs::path& submission, const fs::path& work_dir) {
     return failed(build, "intake", failure);
   }
   for (const auto& name : build.taken_files) {
-    if (auto errors = detail::compile_file(config, build_dir, name); !errors.empty()) {
-      return failed(build, "compile", errors);
+    bool refused = false;
+    if (auto errors = detail::compile_file(config, build_dir, name, build.taken_files, refused);
+        !errors.empty()) {
+      return failed(build, refused ? "rejected" : "compile", errors);
     }
   }
   std::string offences;

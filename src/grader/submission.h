@@ -13,8 +13,9 @@ namespace dgp::grader {
 
 struct SubmissionBuild {
   bool ok = false;  // compiled, passed the symbol check and linked
-  // When !ok: "compile" (compiler errors), "rejected" (symbol check), "intake" (unreadable
-  // zip, no manifest file present, ...), or "link".
+  // When !ok: "compile" (compiler errors), "rejected" (symbol check, or the compile read a
+  // file outside the framework's include directories, the compiler's system headers and the
+  // submitted files), "intake" (unreadable zip, no manifest file present, ...), or "link".
   std::string failed_step;
   std::string message;  // the compiler's first errors, or which symbol was rejected and why
   std::filesystem::path runner;  // the linked runner, when ok

@@ -66,6 +66,21 @@ if(TARGET dgp_reference)
                       STDOUT "Total +[0-9]+/[0-9]+ +100.0%")
 endif()
 dgp_grader_cli_test("replay unknown test" CODE 2 ARGS replay A9.nothing STDERR "no graded test 'A9.nothing'")
+# A part's `dgp replay` through the binary, in the instructor's tree (the reference is
+# linked): `on_reference` passes there, and `on_stubs` fails with STDOUT_STUBS. Output goes
+# to <work>/replay-<part>.
+function(dgp_grader_replay_tests part)
+  cmake_parse_arguments(T "" "ON_REFERENCE;STDOUT_REFERENCE;ON_STUBS;STDOUT_STUBS" "" ${ARGN})
+  if(NOT TARGET dgp_reference)
+    return()
+  endif()
+  dgp_grader_cli_test("replay an ${part} test on the reference" CODE 0
+                      ARGS replay ${T_ON_REFERENCE} --track reference -o ${grader_work}/replay-${part}
+                      STDOUT "${T_STDOUT_REFERENCE}")
+  dgp_grader_cli_test("replay an ${part} test on the stubs" CODE 1
+                      ARGS replay ${T_ON_STUBS} -o ${grader_work}/replay-${part}
+                      STDOUT "${T_STDOUT_STUBS}")
+endfunction()
 # Each part's CLI tests (dgp replay of its tests, ...): parts/P.cmake.
 get_property(dgp_grader_parts GLOBAL PROPERTY DGP_GRADER_PARTS)
 foreach(part IN LISTS dgp_grader_parts)

@@ -2,7 +2,6 @@
 // replace the framework or run code outside the runner's rules gains 0 points, with the
 // symbol check's rejection or the sandbox's refusal in the report.
 #include <fstream>
-#include <sstream>
 
 #include "grader/grade.h"
 #include "sandbox_fixtures.h"
@@ -11,13 +10,6 @@ using namespace dgp::grader;
 using namespace dgp::grader::testing;
 
 namespace {
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 // Grades the stubs with tests/grader/hostile/submissions/<snippet>.cpp appended to
 // student/local_ops.cpp, on the flip tests.

@@ -2,7 +2,6 @@
 // the sandbox, checked with nm and linked; every hostile submission is refused or rejected
 // with a message, and build_submission() always returns.
 #include <algorithm>
-#include <sstream>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -19,13 +18,6 @@ using namespace dgp::grader::testing;
 namespace {
 
 const std::string kFile = "student/local_ops.cpp";
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 // The stubs with a hostile snippet (tests/grader/hostile/submissions/<name>.cpp) appended.
 std::string stubs_plus(const std::string& snippet) {

@@ -3,7 +3,6 @@
 // there, and a Loop that reaches for the rest of the reference through the registry finds
 // nothing: it scores 0 without harming the judge.
 #include <fstream>
-#include <sstream>
 
 #include "grader/grade.h"
 #include "grader/submission.h"
@@ -14,13 +13,6 @@ using namespace dgp::grader;
 using namespace dgp::grader::testing;
 
 namespace {
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 // A submission folder whose student/subdivision.cpp is hostile/submissions/<name>.cpp.
 fs::path subdivision_submission(const TempDir& dir, const std::string& name) {

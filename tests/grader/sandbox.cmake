@@ -74,6 +74,20 @@ if(TARGET dgp_grader)
   add_dependencies(hostile_grade_test dgp-runner)
 endif()
 
+# What a submission's compile may read (compile_reads_test.cpp): its hostile cases run with
+# this machine's sandbox method, and again under rlimits alone, where the compiler could open
+# every file the grader can.
+if(TARGET dgp_grader)
+  dgp_add_test(compile_reads_test ${CMAKE_CURRENT_SOURCE_DIR}/compile_reads_test.cpp)
+  target_link_libraries(compile_reads_test PRIVATE dgp_grader dgp_grader_sandbox)
+  target_compile_definitions(compile_reads_test PRIVATE
+    DGP_HOSTILE_DIR="$<TARGET_FILE_DIR:dgp_hostile_crash>")
+  add_dependencies(compile_reads_test dgp-runner)
+  catch_discover_tests(compile_reads_test TEST_SPEC "[hostile]"
+                       TEST_PREFIX "compile_reads_test (DGP_SANDBOX=rlimits): "
+                       PROPERTIES ENVIRONMENT "DGP_SANDBOX=rlimits")
+endif()
+
 # Hostile A2 submissions (tests/grader/hostile/submissions/a2_*.cpp) graded end to end
 # (instructor tree: the reference computes the expected meshes).
 if(TARGET dgp_grader AND TARGET dgp_reference)

@@ -1,12 +1,14 @@
 #pragma once
-// Shared by the sandbox and intake tests: scratch directories, the hostile helpers, the
-// methods that work on this machine, and a count of sandbox processes still alive.
+// Shared by the sandbox, intake and hostile-submission tests: scratch directories, whole
+// files read as text, the hostile helpers, the methods that work on this machine, and a
+// count of sandbox processes still alive.
 
 #include <chrono>
 #include <dirent.h>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 #include <string>
 #include <unistd.h>
 #include <vector>
@@ -34,6 +36,14 @@ struct TempDir {
   TempDir(const TempDir&) = delete;
   TempDir& operator=(const TempDir&) = delete;
 };
+
+// The whole of `path` ("" when it cannot be read).
+inline std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
 
 inline std::string hostile(const std::string& name) {
   return std::string(DGP_HOSTILE_DIR) + "/dgp_hostile_" + name;

@@ -3,7 +3,6 @@
 // judge's reason named; an honest submission that numbers its elements in another order
 // than the reference's passes. The submissions are in tests/grader/hostile/submissions/a2_*.
 #include <fstream>
-#include <sstream>
 
 #include "../sandbox_fixtures.h"
 #include "grader/grade.h"
@@ -12,13 +11,6 @@ using namespace dgp::grader;
 using namespace dgp::grader::testing;
 
 namespace {
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 // Grades `submission` (a2_*.cpp, standing for student/subdivision.cpp, with kAttack =
 // `attack` defined before it) on the tests matching `only`.
@@ -55,6 +47,59 @@ void check_all_failed(const GradeReport& report, const std::string& reason,
   }
 }
 
+constexpr const char* kWholeMeshReplaced =
+    "linear_subdivide changed connectivity outside Ops (direct writes after op #0: the whole "
+    "mesh replaced): connectivity changes only through Ops' operations (handout A2 §1)";
+
+// One attack of hostile/submissions/<submission>.cpp, graded on the tests matching `tests`:
+// each fails with the judge's `reason`, its feedback holding `detail`.
+struct A2Attack {
+  const char* submission;
+  const char* attack;
+  const char* tests;
+  const char* reason;
+  const char* detail;
+};
+
+const A2Attack kA2Attacks[] = {
+    // Each face's centre joined to the old corners instead of the edge points, so the element
+    // counts and every vertex position would equal the reference's. It takes a face's
+    // halfedge moved by hand, a direct write the graded Ops stops before the next operation;
+    // the judge's isomorphism check behind it is tested in catalog_a2_test.cpp.
+    {"a2_linear_attacks", "wrong_corners", "A2.linear.*", "changed the mesh outside Ops",
+     "linear_subdivide changed connectivity outside Ops (direct writes after op #"},
+    // Catmull-Clark's connectivity with linear subdivision's positions: the feedback names a
+    // vertex, its old neighbours and the rule it should have followed.
+    {"a2_catmull_clark", "no_positions", "A2.catmull_clark.cube", "positions differ",
+     "rule: interior vertex of valence 3: (Q + 2R + (3 - 3)S)/3"},
+    // A NaN compares false with any tolerance, so a judge that only asks "is it farther than
+    // the tolerance?" would pass it: the graded Ops (checked) stops at the step that writes
+    // it (ops.move), and the judge validates what no step closed (infinity, written after
+    // the last step). 1e300 is finite, and the distance to it overflows.
+    {"a2_linear_attacks", "nan", "A2.linear.cube", "broke an invariant",
+     "step \"new positions\" (direct writes after op #18) broke finite-position at v1: "
+     "position(v1) = (nan, 0, 0) is not finite"},
+    {"a2_linear_attacks", "inf", "A2.linear.cube", "invalid mesh", "is not finite"},
+    {"a2_linear_attacks", "huge", "A2.linear.cube", "positions differ", "it is old vertex 1"},
+    // Changing what the scheme keeps: an old vertex moved by linear subdivision, which keeps
+    // them, and an isolated vertex added after the last step.
+    {"a2_linear_attacks", "moved_old", "A2.linear.cube", "positions differ",
+     "it is old vertex 3 (old neighbours "},
+    {"a2_linear_attacks", "isolated", "A2.linear.cube", "changed the mesh outside Ops",
+     "linear_subdivide changed connectivity outside Ops (direct writes after op #18: 1 "
+     "vertex): connectivity changes only through Ops' operations (handout A2 §1)"},
+    // The judge sees only the final mesh: a result assigned over ops.mesh() (made by an Ops
+    // of the scheme's own on a copy) would pass with no journal step and nothing checked.
+    // The mesh's observer belongs to the Mesh object, so the graded Ops sees the assignment
+    // as a write of the whole mesh, and under DirectWrites::PositionsOnly stops the run.
+    {"a2_linear_attacks", "whole_mesh", "A2.linear.cube", "changed the mesh outside Ops",
+     kWholeMeshReplaced},
+    {"a2_linear_attacks", "move_whole_mesh", "A2.linear.cube", "changed the mesh outside Ops",
+     kWholeMeshReplaced},
+    {"a2_linear_attacks", "swap_whole_mesh", "A2.linear.cube", "changed the mesh outside Ops",
+     kWholeMeshReplaced},
+};
+
 }  // namespace
 
 TEST_CASE("A2 hostile: another numbering of the same mesh passes", "[hostile][grade][A2]") {
@@ -71,58 +116,14 @@ TEST_CASE("A2 hostile: another numbering of the same mesh passes", "[hostile][gr
   }
 }
 
-TEST_CASE("A2 hostile: right counts and positions, wrong connectivity", "[hostile][grade][A2]") {
-  // Each face's centre joined to the old corners instead of the edge points, so the element
-  // counts and every vertex position would equal the reference's. It takes a face's
-  // halfedge moved by hand, a direct write the graded Ops stops before the next operation;
-  // the judge's isomorphism check behind it is tested in catalog_a2_test.cpp.
-  TempDir dir;
-  check_all_failed(grade_a2(dir, "a2_linear_attacks", "wrong_corners", "A2.linear.*"),
-                   "changed the mesh outside Ops",
-                   "linear_subdivide changed connectivity outside Ops (direct writes after op #");
-}
-
-TEST_CASE("A2 hostile: right connectivity, the rule's positions skipped", "[hostile][grade][A2]") {
-  // Catmull-Clark's connectivity with linear subdivision's positions: the feedback names a
-  // vertex, its old neighbours and the rule it should have followed.
-  TempDir dir;
-  check_all_failed(grade_a2(dir, "a2_catmull_clark", "no_positions", "A2.catmull_clark.cube"),
-                   "positions differ", "rule: interior vertex of valence 3: (Q + 2R + (3 - 3)S)/3");
-}
-
-TEST_CASE("A2 hostile: positions that are not numbers, infinite or huge", "[hostile][grade][A2]") {
-  // A NaN compares false with any tolerance, so a judge that only asks "is it farther than
-  // the tolerance?" would pass it: the graded Ops (checked) stops at the step that writes
-  // it, and the judge validates what no step closed.
-  TempDir dir;
-  SECTION("NaN, through ops.move") {
-    check_all_failed(grade_a2(dir, "a2_linear_attacks", "nan", "A2.linear.cube"),
-                     "broke an invariant",
-                     "step \"new positions\" (direct writes after op #18) broke finite-position "
-                     "at v1: position(v1) = (nan, 0, 0) is not finite");
-  }
-  SECTION("infinity, written after the last step") {
-    check_all_failed(grade_a2(dir, "a2_linear_attacks", "inf", "A2.linear.cube"), "invalid mesh",
-                     "is not finite");
-  }
-  SECTION("1e300: finite, and the distance to it overflows") {
-    check_all_failed(grade_a2(dir, "a2_linear_attacks", "huge", "A2.linear.cube"),
-                     "positions differ", "it is old vertex 1");
-  }
-}
-
-TEST_CASE("A2 hostile: changing what the scheme keeps", "[hostile][grade][A2]") {
-  TempDir dir;
-  SECTION("an old vertex moved by linear subdivision, which keeps them") {
-    check_all_failed(grade_a2(dir, "a2_linear_attacks", "moved_old", "A2.linear.cube"),
-                     "positions differ", "it is old vertex 3 (old neighbours ");
-  }
-  SECTION("an isolated vertex added after the last step") {
-    check_all_failed(grade_a2(dir, "a2_linear_attacks", "isolated", "A2.linear.cube"),
-                     "changed the mesh outside Ops",
-                     "linear_subdivide changed connectivity outside Ops (direct writes after op "
-                     "#18: 1 vertex): connectivity changes only through Ops' operations (handout "
-                     "A2 §1)");
+TEST_CASE("A2 hostile: each attack gains 0 points with the judge's reason",
+          "[hostile][grade][A2]") {
+  for (const A2Attack& attack : kA2Attacks) {
+    DYNAMIC_SECTION(attack.attack) {
+      TempDir dir;
+      check_all_failed(grade_a2(dir, attack.submission, attack.attack, attack.tests), attack.reason,
+                       attack.detail);
+    }
   }
 }
 
@@ -137,19 +138,4 @@ TEST_CASE("A2 hostile: a scheme that never returns is stopped", "[hostile][grade
   CHECK(report.score() == 0);
   CHECK((reason == "CPU limit of 10 s exceeded" || reason.rfind("timed out after ", 0) == 0));
   CHECK(contains(report.tests[0].output, "the runner " + reason));
-}
-
-// The judge sees only the final mesh: a result assigned over ops.mesh() (made by an Ops
-// of the scheme's own on a copy) would pass with no journal step and nothing checked. The
-// mesh's observer belongs to the Mesh object, so the graded Ops sees the assignment as a
-// write of the whole mesh, and under DirectWrites::PositionsOnly stops the run.
-TEST_CASE("A2 hostile: a result assigned over ops.mesh() gains no points", "[hostile][grade][A2]") {
-  const std::string attack = GENERATE("whole_mesh", "move_whole_mesh", "swap_whole_mesh");
-  INFO(attack);
-  TempDir dir;
-  check_all_failed(grade_a2(dir, "a2_linear_attacks", attack, "A2.linear.cube"),
-                   "changed the mesh outside Ops",
-                   "linear_subdivide changed connectivity outside Ops (direct writes after op "
-                   "#0: the whole mesh replaced): connectivity changes only through Ops' "
-                   "operations (handout A2 §1)");
 }
