@@ -1,7 +1,7 @@
 #pragma once
 // Submission intake: takes the student files named by the manifest from a folder or a zip,
-// compiles them in the sandbox against the framework headers, checks their symbols, and
-// links a runner executable from them.
+// compiles them in the sandbox against the framework headers (refusing a compile that read
+// any other file), checks their symbols, and links a runner executable from them.
 
 #include <filesystem>
 #include <string>

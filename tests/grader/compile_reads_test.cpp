@@ -4,9 +4,10 @@
 // absolute, relative or /proc/self/cwd path, the assembler's .incbin and .include, a
 // directive slipped into a section's name, #embed, #line, a precompiled header by pragma)
 // scores 0 with its reason and quotes no line of the file. CTest runs the [hostile] cases
-// twice: with this machine's sandbox method, and with DGP_SANDBOX=rlimits, where the
-// compiler can open every file the grader can.
+// with this machine's sandbox method, and with DGP_SANDBOX=unshare and =rlimits (under
+// rlimits alone the compiler can open every file the grader can).
 #include <cstdlib>
+#include <fstream>
 #include <sstream>
 
 #include "grader/grade.h"
@@ -112,13 +113,22 @@ void check_no_quote(const GradeReport& report, const std::string& target) {
 
 }  // namespace
 
-TEST_CASE("DGP_SANDBOX=rlimits runs these tests under rlimits alone", "[compile_reads][hostile]") {
+TEST_CASE("DGP_SANDBOX forces the method these tests run under", "[compile_reads][hostile]") {
   const char* wanted = std::getenv("DGP_SANDBOX");
-  if (wanted == nullptr || std::string(wanted) != "rlimits") {
-    SUCCEED("this machine's method: " << to_string(sandbox_method()));
-    return;
+  const std::string name = wanted ? wanted : "";
+  INFO("method " << to_string(sandbox_method()) << "; " << sandbox_warning());
+  if (name == "rlimits") {
+    CHECK(sandbox_method() == SandboxMethod::RlimitsOnly);
+  } else if (name == "unshare") {
+    // Without a working unshare the choice falls to rlimits, said in the warning.
+    if (sandbox_trial(SandboxMethod::Unshare).empty()) {
+      CHECK(sandbox_method() == SandboxMethod::Unshare);
+    } else {
+      CHECK(sandbox_method() == SandboxMethod::RlimitsOnly);
+    }
+  } else {
+    CHECK(sandbox_method() == working_methods().front());
   }
-  CHECK(sandbox_method() == SandboxMethod::RlimitsOnly);
 }
 
 TEST_CASE("A compile that reads reference/ is refused with the file named",

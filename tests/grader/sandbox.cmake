@@ -75,17 +75,21 @@ if(TARGET dgp_grader)
 endif()
 
 # What a submission's compile may read (compile_reads_test.cpp): its hostile cases run with
-# this machine's sandbox method, and again under rlimits alone, where the compiler could open
-# every file the grader can.
+# this machine's sandbox method, and again with each weaker one forced (under rlimits alone
+# the compiler can open every file the grader can).
 if(TARGET dgp_grader)
   dgp_add_test(compile_reads_test ${CMAKE_CURRENT_SOURCE_DIR}/compile_reads_test.cpp)
   target_link_libraries(compile_reads_test PRIVATE dgp_grader dgp_grader_sandbox)
   target_compile_definitions(compile_reads_test PRIVATE
     DGP_HOSTILE_DIR="$<TARGET_FILE_DIR:dgp_hostile_crash>")
   add_dependencies(compile_reads_test dgp-runner)
-  catch_discover_tests(compile_reads_test TEST_SPEC "[hostile]"
-                       TEST_PREFIX "compile_reads_test (DGP_SANDBOX=rlimits): "
-                       PROPERTIES ENVIRONMENT "DGP_SANDBOX=rlimits")
+  # (--name tells the discovery runs apart: Catch names their files by spec and arguments.)
+  foreach(method unshare rlimits)
+    catch_discover_tests(compile_reads_test TEST_SPEC "[hostile]"
+                         EXTRA_ARGS --name "compile_reads_test-${method}"
+                         TEST_PREFIX "compile_reads_test (DGP_SANDBOX=${method}): "
+                         PROPERTIES ENVIRONMENT "DGP_SANDBOX=${method}")
+  endforeach()
 endif()
 
 # Hostile A2 submissions (tests/grader/hostile/submissions/a2_*.cpp) graded end to end
