@@ -94,7 +94,8 @@ std::vector<std::string> refused_reads(const std::vector<std::string>& files,
     const fs::path path = spelled.lexically_normal();
     std::error_code error;
     const fs::path real = fs::canonical(spelled, error);
-    if (error && skip_missing && !fs::exists(fs::symlink_status(path))) continue;
+    std::error_code missing;
+    if (error && skip_missing && !fs::exists(fs::symlink_status(path, missing))) continue;
     if (error || !is_allowed(path, roots) || !is_allowed(real, roots)) {
       if (std::find(refused.begin(), refused.end(), path.string()) == refused.end())
         refused.push_back(path.string());
