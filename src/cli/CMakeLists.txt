@@ -41,6 +41,12 @@ if(TARGET dgp_grader)
     target_link_libraries(dgp PRIVATE dgp_grader_report)
   endif()
   target_compile_definitions(dgp PRIVATE DGP_HAVE_GRADER)
+  # cmd_replay.cpp compiled as a build without the viewer compiles it (no DGP_VIEWER_PATH),
+  # with this build's warnings: that branch once failed -Werror=nonnull there only.
+  if(DGP_BUILD_TESTS)
+    add_library(dgp_replay_without_viewer OBJECT cmd_replay.cpp)
+    target_link_libraries(dgp_replay_without_viewer PRIVATE dgp_grader CLI11::CLI11)
+  endif()
 endif()
 if(TARGET dgp_grader_batch)
   target_sources(dgp PRIVATE cmd_grade_all.cpp)

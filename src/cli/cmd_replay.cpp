@@ -37,19 +37,23 @@ struct ReplayArgs {
 };
 
 #ifdef DGP_VIEWER_PATH
-constexpr const char* kViewer = DGP_VIEWER_PATH;
+constexpr bool kHaveViewer = true;
 #else
-constexpr const char* kViewer = nullptr;
+constexpr bool kHaveViewer = false;  // built without src/viewer (DGP_BUILD_VIEWER=OFF, no GLFW)
 #endif
 
 // Replaces this process by the viewer on `path` (a mesh, or the replay's scene).
-// \throw Error if it cannot.
-[[noreturn]] void open_viewer(const std::string& path) {
-  if (kViewer == nullptr) throw Error("--view: this build has no viewer (dgp-view)");
+// \throw Error if it cannot. Without a viewer there is no execl at all: a null path
+// there fails -Werror=nonnull, even behind a check.
+[[noreturn]] void open_viewer([[maybe_unused]] const std::string& path) {
+#ifdef DGP_VIEWER_PATH
   std::cout.flush();
-  execl(kViewer, "dgp-view", path.c_str(), static_cast<char*>(nullptr));
-  throw Error(std::string("--view: cannot start ") + kViewer + " (" + std::strerror(errno) +
+  execl(DGP_VIEWER_PATH, "dgp-view", path.c_str(), static_cast<char*>(nullptr));
+  throw Error(std::string("--view: cannot start ") + DGP_VIEWER_PATH + " (" + std::strerror(errno) +
               "); build the viewer first: ./lab replay ID --view does, or the target dgp-view");
+#else
+  throw Error("--view: this build has no viewer (dgp-view)");
+#endif
 }
 
 grader::TestCase find_test(const std::string& id) {
@@ -70,7 +74,7 @@ int run_replay(const ReplayArgs& args) {
   context.track = args.track;
   context.expected_from_files = args.expected_files || !grader::reference_available();
   context.expected_dir = grader::default_expected_dir();
-  context.viewer_available = kViewer != nullptr;
+  context.viewer_available = kHaveViewer;
   context.view = args.view;
   const grader::ReplayVerdict verdict = grader::part_grader(test.part).replay(test, input, context);
   if (args.view) open_viewer(verdict.view_path);
