@@ -3,7 +3,7 @@
 # of the reference, of the stubs and of the broken reference variants of
 # tests/grader/variants/variants.cmake, mixed: 1 in 4, 1 in 4 and 1 in 2) at -j JOBS, and
 # the time of the Gradescope bundle's run_autograder on one full submission (the
-# reference), against Gradescope's default limit of 40 minutes.
+# reference), against Gradescope's limit (10 minutes by default, 40 at most).
 #   bench/grade_all_scale.sh [COUNT [JOBS]]        defaults: 200 submissions, -j 2
 # DGP_SCALE_BUILD (default build/release) is the release build to use; it is configured
 # and its `grading` target built as by ./lab. Prints the machine's load before and after:
