@@ -44,7 +44,9 @@ void add_release_student(CLI::App& release, std::vector<std::function<int()>>& r
                   "the parts not chosen: absent (no handout, no scenes; their stub file stays, "
                   "the framework needs it) or present (default absent)")
       ->transform(CLI::CheckedTransformer(modes, CLI::ignore_case));
-  sub->add_flag("--force", args->options.force, "replace the content of a non-empty folder");
+  sub->add_flag("--force", args->options.force,
+                "replace the content of a non-empty folder; release the last commit even when "
+                "reference/ has uncommitted changes (warned)");
   sub->add_flag("--skip-build", args->options.skip_build,
                 "check the files only: no build of the copy (leaks, README, a graded stub run)");
   sub->add_flag("--full-check", args->options.full_check,
@@ -54,7 +56,8 @@ void add_release_student(CLI::App& release, std::vector<std::function<int()>>& r
       "test id, a README for students; the stubs grade at 0; ./lab configures, builds and\n"
       "grades (unless --skip-build). Exit status: 0 released and checked, 1 a check failed\n"
       "(each failure names its file), 2 bad input: a non-empty --out without --force, an\n"
-      "unknown assignment, or uncommitted changes to reference/.");
+      "unknown assignment, or uncommitted changes to reference/ without --force (the release\n"
+      "is made from the last commit: with --force it goes on without them, and says so).");
   runs.push_back([sub, args] {
     if (!sub->parsed()) return -1;
     return run_guarded("release student", [&] { return run_release_student(*args); });
@@ -70,16 +73,23 @@ int run_release_autograder(const ReleaseAutograderArgs& args) {
   release::AutograderOptions options;
   options.out = args.out;
   options.force = args.force;
-  release::write_autograder_bundle(options);
+  release::write_autograder_bundle(options, std::cout);
   return kSuccess;
 }
 
 void add_release_autograder(CLI::App& release, std::vector<std::function<int()>>& runs) {
   auto args = std::make_shared<ReleaseAutograderArgs>();
   CLI::App* sub = release.add_subcommand(
-      "autograder", "Write the Gradescope bundle: setup.sh, run_autograder, hidden tests.");
+      "autograder",
+      "Write the Gradescope bundle from the last commit: setup.sh, run_autograder, hidden tests.");
   sub->add_option("--out", args->out, "the bundle to write (FILE.zip)")->required();
-  sub->add_flag("--force", args->force, "replace an existing FILE.zip");
+  sub->add_flag("--force", args->force,
+                "replace an existing FILE.zip; bundle the last commit even when reference/ has "
+                "uncommitted changes (warned)");
+  sub->footer(
+      "The bundle holds the last commit's framework, stubs, reference and hidden tests (never\n"
+      "uncommitted edits). Exit status: 0 written, 2 bad input: --out not a .zip, an existing\n"
+      "FILE.zip without --force, or uncommitted changes to reference/ without --force.");
   runs.push_back([sub, args] {
     if (!sub->parsed()) return -1;
     return run_guarded(args->out, [&] { return run_release_autograder(*args); });

@@ -39,6 +39,21 @@ bool has_hidden_tests() {
 #endif
 }
 
+bool is_released(std::string_view assignment, std::string_view released) {
+  if (released.empty()) return true;
+  for (std::size_t begin = 0; begin <= released.size();) {
+    const std::size_t end = std::min(released.find(',', begin), released.size());
+    const std::string_view name = released.substr(begin, end - begin);
+    if (assignment == name ||
+        (assignment.size() == name.size() + 1 && assignment.substr(0, name.size()) == name &&
+         assignment.back() == 'x')) {
+      return true;
+    }
+    begin = end + 1;
+  }
+  return false;
+}
+
 std::vector<TestCase> catalog() {
   std::vector<TestCase> tests;
 #ifdef DGP_HAVE_HIDDEN_TESTS
@@ -48,6 +63,11 @@ std::vector<TestCase> catalog() {
 #endif
   DGP_GRADER_PARTS(DGP_ADD_PART_TESTS)
 #undef DGP_ADD_PART_TESTS
+#ifdef DGP_RELEASED_ASSIGNMENTS
+  std::erase_if(tests, [](const TestCase& test) {
+    return !is_released(test.assignment, DGP_RELEASED_ASSIGNMENTS);
+  });
+#endif
   {
     const std::lock_guard lock(registry_mutex());
     tests.insert(tests.end(), registered().begin(), registered().end());

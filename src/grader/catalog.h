@@ -52,6 +52,10 @@ struct TestCase {
 // \throw InvalidInput on a duplicate id [O(tests)].
 std::vector<TestCase> catalog();
 bool has_hidden_tests();
+// Whether `assignment` ("A1", or "A1x" for its extra credit) is one of `released` ("A1,A6";
+// "" is every one). A student release of some parts builds its catalog with its list, so
+// that the others' tests are neither listed nor graded there.
+bool is_released(std::string_view assignment, std::string_view released);
 
 // Adds a test to catalog() (for the grader's own tests, and later assignments' registrars).
 void register_test(TestCase test);

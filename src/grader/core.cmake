@@ -102,6 +102,15 @@ target_compile_definitions(dgp_grader PRIVATE
   DGP_EXPECTED_DIR="${PROJECT_SOURCE_DIR}/tests/expected"
   DGP_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 add_dependencies(dgp_grader dgp-runner)
+# A student release of some parts only lists them in released_assignments.txt (written by
+# the release): its catalog holds only their tests. Without the file, every part's.
+set(dgp_released_file ${CMAKE_CURRENT_SOURCE_DIR}/released_assignments.txt)
+if(EXISTS ${dgp_released_file})
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${dgp_released_file})
+  file(STRINGS ${dgp_released_file} dgp_released REGEX "^[^#]")
+  list(JOIN dgp_released "," dgp_released)
+  target_compile_definitions(dgp_grader PRIVATE DGP_RELEASED_ASSIGNMENTS="${dgp_released}")
+endif()
 if(TARGET dgp-runner-reference-ops)
   target_compile_definitions(dgp_grader PRIVATE DGP_HAVE_REFERENCE_OPS_RUNNER)
   add_dependencies(dgp_grader dgp-runner-reference-ops)

@@ -1,7 +1,9 @@
-// dgp release autograder: checks the options, stages the bundle in a scratch folder and
-// zips it beside FILE.zip, then renames it onto FILE.zip (never a half-written bundle).
+// dgp release autograder: checks the options and that reference/ is committed, exports the
+// last commit and stages the bundle from it in a scratch folder, zips it beside FILE.zip,
+// then renames it onto FILE.zip (never a half-written bundle).
 #include "release/autograder.h"
 
+#include <ostream>
 #include <string>
 #include <system_error>
 #include <unistd.h>
@@ -10,6 +12,7 @@
 #include "grader/submission.h"
 #include "mesh/errors.h"
 #include "release/autograder_internal.h"
+#include "release/internal.h"
 
 namespace dgp::release {
 namespace {
@@ -64,19 +67,27 @@ class Scratch {
 
 }  // namespace
 
-void write_autograder_bundle(const AutograderOptions& options) {
+void write_autograder_bundle(const AutograderOptions& options, std::ostream& log) {
   check_out(options);
   if (!grader::has_hidden_tests()) {
     throw Error(std::string(kWhere) + "this build has no hidden tests (reference/grading/)");
   }
+  const fs::path tree = options.tree.empty() ? fs::path(DGP_RELEASE_SOURCE_DIR) : options.tree;
+  const std::string warning = detail::check_reference_committed(tree, kWhere, options.force);
+  if (!warning.empty()) log << warning << '\n';
   const fs::path out = fs::absolute(options.out);
   // Beside FILE.zip, so that the last rename stays on one file system.
   const Scratch scratch(out.parent_path());
+  const fs::path committed = scratch.path() / "commit";
+  fs::create_directory(committed);
+  detail::export_last_commit(tree, committed);
   const fs::path staging = scratch.path() / "bundle";
-  detail::stage_bundle(DGP_RELEASE_SOURCE_DIR, staging, grader::submission_manifest());
+  detail::stage_bundle(committed, staging, grader::submission_manifest());
   const fs::path zip = scratch.path() / "bundle.zip";
   detail::zip_folder(staging, zip);
   fs::rename(zip, out);
+  log << "release autograder: wrote " << options.out.string() << " from the last commit of "
+      << tree.string() << '\n';
 }
 
 }  // namespace dgp::release

@@ -3,24 +3,19 @@
 #include "release/student.h"
 
 #include <algorithm>
-#include <fstream>
-#include <iterator>
 #include <set>
 #include <sstream>
 #include <string_view>
 
 #include "mesh/errors.h"
+#include "release/internal.h"
 #include "release/leaks.h"
 
 namespace dgp::release {
 namespace fs = std::filesystem;
 namespace {
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot read " + path.string());
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using detail::read_file;
 
 bool defines_function(const std::vector<std::string>& tokens, const std::string& name) {
   for (std::size_t i = 0; i + 1 < tokens.size(); ++i) {
@@ -58,7 +53,7 @@ bool absent_part_file(const ReleaseSource& source, const fs::path& tree, const s
   const fs::path path = file;
   if (file.rfind("handouts/", 0) == 0) return named_for(path, assignment);
   if (file.rfind("scenes/", 0) == 0 && path.extension() == ".json") {
-    const std::string text = read_text(tree / path);
+    const std::string text = read_file(tree / path);
     return std::any_of(source.functions.begin(), source.functions.end(),
                        [&](const PartFunction& function) {
                          return function.assignment == assignment &&
@@ -71,7 +66,7 @@ bool absent_part_file(const ReleaseSource& source, const fs::path& tree, const s
 // src/release/student_instructor_only.txt of `tree`: its paths and folder prefixes.
 std::vector<std::string> instructor_only_paths(const fs::path& tree) {
   std::vector<std::string> paths;
-  std::istringstream lines(read_text(tree / "src/release/student_instructor_only.txt"));
+  std::istringstream lines(read_file(tree / "src/release/student_instructor_only.txt"));
   for (std::string line; std::getline(lines, line);) {
     std::istringstream words(line);
     std::string path;
@@ -94,7 +89,7 @@ std::vector<ReleasePart> release_parts(const ReleaseSource& source,
   for (const std::string& file : tracked_files) {
     const fs::path path = file;
     if (path.parent_path() == "student" && path.extension() == ".cpp") {
-      student_files.emplace_back(file, code_tokens(read_text(source.tree / path), true));
+      student_files.emplace_back(file, code_tokens(read_file(source.tree / path), true));
     }
   }
   std::vector<ReleasePart> parts;
@@ -157,7 +152,12 @@ ReleasePlan plan_student_release(const ReleaseSource& source,
         std::any_of(plan.parts.begin(), plan.parts.end(), [&](const ReleasePart& part) {
           return !part.chosen && absent_part_file(source, source.tree, file, part.assignment);
         });
-    if (!dropped) plan.files.push_back(file);
+    (dropped ? plan.left_out : plan.files).push_back(file);
+  }
+  if (options.others == OthersMode::Absent) {
+    for (const ReleasePart& part : plan.parts) {
+      if (!part.chosen) plan.absent.push_back(part.assignment);
+    }
   }
   return plan;
 }

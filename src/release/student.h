@@ -64,6 +64,9 @@ struct ReleasePart {
 struct ReleasePlan {
   std::vector<ReleasePart> parts;
   std::vector<std::string> files;  // relative paths of the last commit to copy, sorted
+  // With the others absent: the parts not chosen ("A2") and the files left out with them.
+  std::vector<std::string> absent;
+  std::vector<std::string> left_out;
 };
 
 // Parts of `source`, in the functions' order. \throw InvalidInput when a function is
@@ -74,6 +77,22 @@ std::vector<ReleasePart> release_parts(const ReleaseSource& source,
 // The files of the release. \throw InvalidInput for an unknown assignment (naming the
 // known ones).
 ReleasePlan plan_student_release(const ReleaseSource& source, const StudentReleaseOptions& options);
+
+// The file a release of some parts only carries so that its catalog holds only their tests
+// (src/grader/core.cmake reads it): the chosen assignments, one a line.
+inline constexpr const char* kReleasedAssignmentsFile = "src/grader/released_assignments.txt";
+
+// `markdown` (a README.md of the release) without the table rows and list items that name
+// an absent part (its id as a word: "A2" or "A2x", not "A26") or a file left out with it
+// (its path from the README's folder, or its file name); ordered lists are renumbered.
+std::string without_absent_parts(const std::string& markdown,
+                                 const std::vector<std::string>& absent,
+                                 const std::vector<std::string>& left_out_names);
+
+// The text the release's `file` (a README.md of plan.files) gets: the committed one, passed
+// through without_absent_parts() when a file was left out beside it.
+std::string released_readme(const std::filesystem::path& tree, const ReleasePlan& plan,
+                            const std::string& file);
 
 // `dgp release student`: refuses bad input (InvalidInput, exit 2), writes options.out,
 // checks it and prints each step on `log`. Returns 0, or 1 when a check failed (each

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <fstream>
 #include <iterator>
 #include <ostream>
 #include <string>
@@ -10,7 +9,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "grader/catalog.h"
 #include "mesh/errors.h"
+#include "release/internal.h"
 #include "release/leaks.h"
 #include "release/student_process.h"
 
@@ -18,11 +19,7 @@ namespace dgp::release {
 namespace fs = std::filesystem;
 namespace {
 
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot read " + path.string());
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using detail::read_file;
 
 std::vector<Leak> readme_problems(const fs::path& tree) {
   std::vector<Leak> problems;
@@ -67,6 +64,27 @@ std::vector<Leak> stub_results_problems(const fs::path& results_json, const std:
                                      " did not fail as "
                                      "not implemented: " +
                                      output.substr(0, 160)});
+    }
+  }
+  return problems;
+}
+
+// With the others absent, the release's own catalog has only the chosen parts' tests.
+std::vector<Leak> absent_parts_graded(const fs::path& results_json, const ReleaseSource& committed,
+                                      const StudentReleaseOptions& options) {
+  if (options.assignments.empty() || options.others != OthersMode::Absent) return {};
+  std::string chosen;
+  for (const std::string& name : options.assignments) chosen += (chosen.empty() ? "" : ",") + name;
+  std::vector<Leak> problems;
+  const nlohmann::json results = nlohmann::json::parse(read_file(results_json), nullptr, false);
+  for (const nlohmann::json& graded : results.value("tests", nlohmann::json::array())) {
+    const std::string id = graded.value("number", "");
+    for (const CatalogTest& test : committed.tests) {
+      if (test.id == id && !grader::is_released(test.assignment, chosen)) {
+        problems.push_back({"./lab grade", "graded " + id + " of " + test.assignment +
+                                               ", a part not released (" +
+                                               kReleasedAssignmentsFile + ")"});
+      }
     }
   }
   return problems;
@@ -135,7 +153,8 @@ int check_student_release(const ReleaseSource& committed, const StudentReleaseOp
     std::vector<Leak> lab = run_lab(tree, {"grade", "--results-json", lab_results.string()},
                                     scratch.path() / "lab.log");
     if (lab.empty()) lab = stub_results_problems(lab_results, "./lab grade");
-    check.step("configures, builds and grades the stubs at 0 (./lab)", lab);
+    if (lab.empty()) lab = absent_parts_graded(lab_results, committed, options);
+    check.step("configures, builds and grades the stubs at 0, released parts only (./lab)", lab);
     std::size_t objects = 0;
     for (const fs::path& file : release_files(tree / "build")) objects += file.extension() == ".o";
     std::vector<Leak> symbols = find_reference_symbols(tree / "build");

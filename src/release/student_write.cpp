@@ -2,12 +2,11 @@
 // commit, its README for students, and the checks (student_check.cpp).
 #include <algorithm>
 #include <cctype>
-#include <fstream>
-#include <iterator>
 #include <ostream>
 #include <sstream>
 
 #include "mesh/errors.h"
+#include "release/internal.h"
 #include "release/student.h"
 #include "release/student_check.h"
 #include "release/student_process.h"
@@ -16,17 +15,8 @@ namespace dgp::release {
 namespace fs = std::filesystem;
 namespace {
 
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot read " + path.string());
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-void write_file(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  if (!out.flush()) throw Error("cannot write " + path.string());
-}
+using detail::read_file;
+using detail::write_file;
 
 // The folder must be new or empty (or --force), and never the tree, a folder holding it or
 // one holding files of it.
@@ -52,30 +42,6 @@ void check_out_folder(const StudentReleaseOptions& options, const fs::path& tree
                        " exists and is not empty: choose a new folder, or --force to replace "
                        "its content");
   }
-}
-
-// The release is made from the last commit; reference/ edits not committed would make
-// the student tree and the autograder disagree, so they stop it.
-void refuse_uncommitted_reference(const fs::path& tree) {
-  const ProcessResult status = run_process(
-      {"git", "status", "--porcelain", "--untracked-files=no", "--", "reference"}, tree);
-  if (status.exit_code != 0) {
-    throw InvalidInput(tree.string() + " is not a git work tree (git status: " + status.output +
-                       ")");
-  }
-  if (!status.output.empty()) {
-    std::string files = status.output;
-    std::replace(files.begin(), files.end(), '\n', ';');
-    throw InvalidInput("warning: reference/ has uncommitted changes (" + files +
-                       " ): the release is made from the last commit, so commit or stash them "
-                       "first");
-  }
-}
-
-void export_last_commit(const fs::path& tree, const fs::path& into) {
-  const ProcessResult exported = run_process(
-      {"sh", "-c", "git archive --format=tar HEAD | tar -x -C \"$0\"", into.string()}, tree);
-  if (exported.exit_code != 0) throw Error("cannot export the last commit: " + exported.output);
 }
 
 void clear_folder(const fs::path& folder) {
@@ -179,10 +145,28 @@ std::string student_readme(const fs::path& tree, const ReleasePlan& plan) {
   return text;
 }
 
+// The chosen assignments, when some parts are absent: the release's catalog holds theirs.
+std::string released_assignments(const ReleasePlan& plan) {
+  std::string text =
+      "# The assignments of this tree, one a line: dgp grades and lists only their tests.\n";
+  for (const ReleasePart& part : plan.parts) {
+    if (part.chosen) text += part.assignment + "\n";
+  }
+  return text;
+}
+
 void write_student_tree(const fs::path& tree, const ReleasePlan& plan, const fs::path& out) {
   for (const std::string& file : plan.files) {
     fs::create_directories((out / file).parent_path());
-    fs::copy_file(tree / file, out / file, fs::copy_options::overwrite_existing);
+    if (fs::path(file).filename() == "README.md" && file != "README.md") {
+      write_file(out / file, released_readme(tree, plan, file));
+    } else {
+      fs::copy_file(tree / file, out / file, fs::copy_options::overwrite_existing);
+    }
+  }
+  if (!plan.absent.empty()) {
+    fs::create_directories((out / kReleasedAssignmentsFile).parent_path());
+    write_file(out / kReleasedAssignmentsFile, released_assignments(plan));
   }
   // The tree's own files (its CI workflow), verbatim.
   const fs::path templates = tree / "src/release/student_tree";
@@ -197,9 +181,10 @@ void write_student_tree(const fs::path& tree, const ReleasePlan& plan, const fs:
 int make_student_release(const ReleaseSource& source, const StudentReleaseOptions& options,
                          std::ostream& log) {
   check_out_folder(options, source.tree);
-  refuse_uncommitted_reference(source.tree);
+  const std::string warning = detail::check_reference_committed(source.tree, "", options.force);
+  if (!warning.empty()) log << warning << '\n';
   ScratchDir committed_tree("dgp-release-commit");
-  export_last_commit(source.tree, committed_tree.path());
+  detail::export_last_commit(source.tree, committed_tree.path());
   ReleaseSource committed = source;
   committed.tree = committed_tree.path();
   const ReleasePlan plan = plan_student_release(committed, options);

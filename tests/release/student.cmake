@@ -2,7 +2,8 @@
 # (deliverable 7): the leak checks and a graded stub run on a release of the current tree,
 # without building it. The full check (./lab and ./lab test in a copy: two more full
 # builds) is `dgp release student --out DIR --full-check`, run by hand before publishing.
-dgp_add_test(student_release_test ${CMAKE_CURRENT_SOURCE_DIR}/student_release_test.cpp)
+dgp_add_test(student_release_test ${CMAKE_CURRENT_SOURCE_DIR}/student_release_test.cpp
+             ${CMAKE_CURRENT_SOURCE_DIR}/release_commit_test.cpp)
 target_link_libraries(student_release_test PRIVATE dgp_release dgp_grader)
 target_include_directories(student_release_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(student_release_test PRIVATE DGP_PATH="$<TARGET_FILE:dgp>"

@@ -34,6 +34,12 @@ inline const std::string kToyReferenceBody = R"({
   return total - n;
 })";
 
+// Lists both parts, in a table and in an ordered list with a continuation line.
+inline const std::string kToyHandoutsReadme =
+    "# Handouts\n\n| handout | part |\n| --- | --- |\n| [`T8-toy.md`](T8-toy.md) | lengths |\n"
+    "| [`T9-toy.md`](T9-toy.md) | areas |\n\nOrder:\n\n1. **T8** first.\n   Prerequisites: none.\n"
+    "2. **T9**, areas.\n3. Later: T80, not a part.\n";
+
 inline void git(const fs::path& tree, const std::string& args) {
   const ProcessResult result =
       run_process({"sh", "-c", "git -c user.name=t -c user.email=t@example.org " + args}, tree);
@@ -85,6 +91,10 @@ struct ToyTree {
     write_text(tree / "handouts/T9-toy.md", "# T9\nSee T9.toy.visible.\n");
     write_text(tree / "handouts/T8-toy.md", "# T8\n");
     write_text(tree / "scenes/toy8.json", "{\"algorithm\": \"toy_length\"}\n");
+    write_text(tree / "handouts/README.md", kToyHandoutsReadme);
+    write_text(tree / "scenes/README.md",
+               "# Scenes\n\n| scene | what |\n| --- | --- |\n| `toy8.json` | lengths |\n"
+               "| `other.json` | T80's, kept |\n");
     write_text(tree / "tests/expected/T9.toy.visible.json", "{}\n");
     source.tree = tree;
     source.functions = {{"toy_length", "T8"}, {"toy_area", "T9"}};

@@ -63,6 +63,8 @@ TEST_CASE("toy part: joins the release and the leak checks with no change to rel
   SECTION("all parts") {
     REQUIRE(make_student_release(toy.source, quick_options(toy.out, toy.fake_grader(0)), log) == 0);
     CHECK(fs::exists(toy.out / "student/toy.cpp"));
+    CHECK(!fs::exists(toy.out / kReleasedAssignmentsFile));  // every part: the whole catalog
+    CHECK(read_text(toy.out / "handouts/README.md") == kToyHandoutsReadme);
     CHECK(fs::exists(toy.out / "handouts/T9-toy.md"));
     CHECK(fs::exists(toy.out / "handouts/T8-toy.md"));
     CHECK(fs::exists(toy.out / ".github/workflows/classroom.yml"));
@@ -87,6 +89,14 @@ TEST_CASE("toy part: joins the release and the leak checks with no change to rel
     const std::string readme = read_text(toy.out / "README.md");
     CHECK(readme.find("| T8 |") == std::string::npos);
     CHECK(readme.find("Not released yet: T8.") != std::string::npos);
+    CHECK(read_text(toy.out / kReleasedAssignmentsFile).find("\nT9\n") != std::string::npos);
+    CHECK(read_text(toy.out / kReleasedAssignmentsFile).find("T8") == std::string::npos);
+    CHECK(read_text(toy.out / "handouts/README.md") ==
+          "# Handouts\n\n| handout | part |\n| --- | --- |\n| [`T9-toy.md`](T9-toy.md) | areas |\n"
+          "\nOrder:\n\n1. **T9**, areas.\n2. Later: T80, not a part.\n");
+    const std::string scenes = read_text(toy.out / "scenes/README.md");
+    CHECK(scenes.find("toy8.json") == std::string::npos);
+    CHECK(scenes.find("| `other.json` | T80's, kept |") != std::string::npos);
   }
   SECTION("others present") {
     StudentReleaseOptions options = quick_options(toy.out, toy.fake_grader(0));
@@ -95,6 +105,8 @@ TEST_CASE("toy part: joins the release and the leak checks with no change to rel
     REQUIRE(make_student_release(toy.source, options, log) == 0);
     CHECK(fs::exists(toy.out / "handouts/T8-toy.md"));
     CHECK(fs::exists(toy.out / "scenes/toy8.json"));
+    CHECK(!fs::exists(toy.out / kReleasedAssignmentsFile));
+    CHECK(read_text(toy.out / "handouts/README.md") == kToyHandoutsReadme);
   }
   SECTION("stubs that do not grade at 0 fail the release") {
     CHECK(make_student_release(toy.source, quick_options(toy.out, toy.fake_grader(1)), log) == 1);
@@ -204,11 +216,22 @@ TEST_CASE("bad input: refused before anything is written", "[release]") {
                       Catch::Contains("unknown assignment 'A42'") && Catch::Contains("T8, T9"));
     CHECK(!fs::exists(toy.out));
   }
-  SECTION("uncommitted changes to reference/") {
+  SECTION("uncommitted changes to reference/, unless --force (then warned)") {
     write_text(toy.tree / "reference/toy8.cpp", "// edited\n");
     CHECK_THROWS_WITH(make_student_release(toy.source, options, log),
                       Catch::Contains("reference/ has uncommitted changes") &&
-                          Catch::Contains("reference/toy8.cpp"));
+                          Catch::Contains("reference/toy8.cpp") && Catch::Contains("--force"));
+    CHECK(!fs::exists(toy.out));
+    options.force = true;
+    CHECK(make_student_release(toy.source, options, log) == 0);
+    CHECK(log.str().find("warning: reference/ has uncommitted changes ( M reference/toy8.cpp): "
+                         "the release is made from the last commit, without them") !=
+          std::string::npos);
+  }
+  SECTION("a new file in reference/, not committed yet") {
+    write_text(toy.tree / "reference/grading/new_hidden.cpp", "// T9.toy.new\n");
+    CHECK_THROWS_WITH(make_student_release(toy.source, options, log),
+                      Catch::Contains("?? reference/grading/new_hidden.cpp"));
     CHECK(!fs::exists(toy.out));
   }
 }
