@@ -82,10 +82,12 @@ ReleasePlan plan_student_release(const ReleaseSource& source, const StudentRelea
 // (src/grader/core.cmake reads it): the chosen assignments, one a line.
 inline constexpr const char* kReleasedAssignmentsFile = "src/grader/released_assignments.txt";
 
-// `markdown` (a README.md of the release) without the table rows and list items that name
-// an absent part (its id as a word: "A2" or "A2x", not "A26") or a file left out with it
-// (its path from the README's folder, or its file name); ordered lists are renumbered.
+// `markdown` (a README.md of the release) without the table rows and list items about an
+// absent part: those whose first mention of a part (its id as a word: "A2" or "A2x", not
+// "A26") or of a file left out with it (its path from the README's folder, or its file
+// name) is not of a chosen part. Ordered lists are renumbered.
 std::string without_absent_parts(const std::string& markdown,
+                                 const std::vector<std::string>& chosen,
                                  const std::vector<std::string>& absent,
                                  const std::vector<std::string>& left_out_names);
 

@@ -1,4 +1,5 @@
 // The READMEs of a release of some parts only: what they list of the absent parts goes.
+#include <algorithm>
 #include <cctype>
 #include <sstream>
 
@@ -11,16 +12,21 @@ namespace {
 
 bool is_word_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
 
-// Whether `text` holds `word` with no letter, digit or '_' on either side.
-bool names_word(const std::string& text, const std::string& word) {
+// Where `text` first holds `word` with no letter, digit or '_' on either side, or npos.
+std::size_t find_word(const std::string& text, const std::string& word) {
   for (std::size_t at = text.find(word); at != std::string::npos; at = text.find(word, at + 1)) {
     const std::size_t end = at + word.size();
     if ((at == 0 || !is_word_char(text[at - 1])) &&
         (end == text.size() || !is_word_char(text[end]))) {
-      return true;
+      return at;
     }
   }
-  return false;
+  return std::string::npos;
+}
+
+// Where `text` first names `part` or its extra credit, or npos.
+std::size_t find_part(const std::string& text, const std::string& part) {
+  return std::min(find_word(text, part), find_word(text, part + "x"));
 }
 
 bool is_table_row(const std::string& line) { return !line.empty() && line[0] == '|'; }
@@ -42,19 +48,23 @@ bool continues_item(const std::string& line) { return !line.empty() && line[0] =
 }  // namespace
 
 std::string without_absent_parts(const std::string& markdown,
+                                 const std::vector<std::string>& chosen,
                                  const std::vector<std::string>& absent,
                                  const std::vector<std::string>& left_out_names) {
   std::vector<std::string> lines;
   std::istringstream in(markdown);
   for (std::string line; std::getline(in, line);) lines.push_back(line);
+  // About an absent part: the first part or left-out file it names is one of those.
   auto names_absent = [&](const std::string& block) {
-    for (const std::string& part : absent) {
-      if (names_word(block, part) || names_word(block, part + "x")) return true;
-    }
+    std::size_t first_chosen = std::string::npos, first_absent = std::string::npos;
+    for (const std::string& part : chosen)
+      first_chosen = std::min(first_chosen, find_part(block, part));
+    for (const std::string& part : absent)
+      first_absent = std::min(first_absent, find_part(block, part));
     for (const std::string& name : left_out_names) {
-      if (names_word(block, name)) return true;
+      first_absent = std::min(first_absent, find_word(block, name));
     }
-    return false;
+    return first_absent < first_chosen;
   };
   std::string result;
   int number = 0;  // the next number of the current ordered list
@@ -95,7 +105,11 @@ std::string released_readme(const fs::path& tree, const ReleasePlan& plan,
     names.push_back(path.filename().string());
   }
   if (names.empty()) return text;
-  return without_absent_parts(text, plan.absent, names);
+  std::vector<std::string> chosen;
+  for (const ReleasePart& part : plan.parts) {
+    if (part.chosen) chosen.push_back(part.assignment);
+  }
+  return without_absent_parts(text, chosen, plan.absent, names);
 }
 
 }  // namespace dgp::release

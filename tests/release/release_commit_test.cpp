@@ -1,6 +1,7 @@
 // What both releases share: they are made from the last commit (uncommitted edits never
 // reach the Gradescope bundle), uncommitted changes to reference/ are refused unless
 // --force, and a release of some parts lists only those (its catalog, its READMEs).
+#include <algorithm>
 #include <sstream>
 
 #include <catch2/catch.hpp>
@@ -94,38 +95,51 @@ TEST_CASE("READMEs of a release of some parts: rows and items of the others go",
   SECTION("ids as whole words, extra credit, continuation lines, renumbering") {
     const std::string text =
         "Intro names T8 in prose: kept.\n\n| a | b |\n| --- | --- |\n| T8 | x |\n| T80 | y |\n"
-        "| T8x | z |\n\n- T8 item\n  continued\n- kept item\n\n1. one (T8)\n2. two\n"
-        "   more\n3. `gone.json`\n4. four\n";
-    CHECK(without_absent_parts(text, {"T8"}, {"gone.json"}) ==
-          "Intro names T8 in prose: kept.\n\n| a | b |\n| --- | --- |\n| T80 | y |\n\n"
-          "- kept item\n\n1. two\n   more\n2. four\n");
-    CHECK(without_absent_parts(text, {}, {}) == text);
+        "| T8x | z |\n| T9 after T8 | w |\n\n- T8 item\n  continued, about T9\n- kept item\n\n"
+        "1. one (T8)\n2. two\n   more\n3. `gone.json`, for T9\n4. four\n";
+    CHECK(without_absent_parts(text, {"T9"}, {"T8"}, {"gone.json"}) ==
+          "Intro names T8 in prose: kept.\n\n| a | b |\n| --- | --- |\n| T80 | y |\n"
+          "| T9 after T8 | w |\n\n- kept item\n\n1. two\n   more\n2. four\n");
+    CHECK(without_absent_parts(text, {"T8", "T9"}, {}, {}) == text);
   }
-  SECTION("this tree released with its first part alone") {
+  SECTION("this tree released with each part alone") {
     const ReleaseSource source = instructor_source(DGP_SOURCE_DIR);
-    REQUIRE(!source.functions.empty());
     StudentReleaseOptions options;
-    options.assignments = {source.functions.front().assignment};
-    const ReleasePlan plan = plan_student_release(source, options);
-    REQUIRE(!plan.absent.empty());
-    for (const char* readme : {"handouts/README.md", "scenes/README.md"}) {
-      INFO(readme);
-      const std::string text = released_readme(source.tree, plan, readme);
-      for (const std::string& part : plan.absent) {
-        INFO(part);
-        CHECK(text.find("| " + part) == std::string::npos);
-        CHECK(text.find("**" + part) == std::string::npos);
-      }
-      for (const std::string& file : plan.left_out) {
-        INFO(file);
-        CHECK(text.find("`" + fs::path(file).filename().string() + "`") == std::string::npos);
+    std::vector<std::string> parts;
+    for (const PartFunction& function : source.functions) {
+      if (std::find(parts.begin(), parts.end(), function.assignment) == parts.end()) {
+        parts.push_back(function.assignment);
       }
     }
-    const std::string handouts = released_readme(source.tree, plan, "handouts/README.md");
-    const ReleasePart& first = plan.parts.front();
-    REQUIRE(!first.handout.empty());
-    CHECK(handouts.find(fs::path(first.handout).filename().string()) != std::string::npos);
-    CHECK(handouts.find("\n1. **" + first.assignment) != std::string::npos);
+    REQUIRE(parts.size() > 1);
+    for (const std::string& alone : parts) {
+      INFO("released alone: " << alone);
+      options.assignments = {alone};
+      const ReleasePlan plan = plan_student_release(source, options);
+      REQUIRE(plan.absent.size() == parts.size() - 1);
+      for (const char* readme : {"handouts/README.md", "scenes/README.md"}) {
+        INFO(readme);
+        const std::string text = released_readme(source.tree, plan, readme);
+        for (const std::string& part : plan.absent) {
+          INFO(part);
+          CHECK(text.find("**" + part) == std::string::npos);
+        }
+        for (const std::string& file : plan.left_out) {
+          INFO(file);
+          CHECK(text.find("`" + fs::path(file).filename().string() + "`") == std::string::npos);
+        }
+      }
+      // Its own handout's row and course-order item stay, renumbered first.
+      const std::string handouts = released_readme(source.tree, plan, "handouts/README.md");
+      for (const ReleasePart& part : plan.parts) {
+        if (part.chosen) {
+          REQUIRE(!part.handout.empty());
+          CHECK(handouts.find("`" + fs::path(part.handout).filename().string() + "`") !=
+                std::string::npos);
+        }
+      }
+      CHECK(handouts.find("\n1. **" + alone) != std::string::npos);
+    }
   }
 }
 

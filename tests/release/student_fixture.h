@@ -38,7 +38,7 @@ inline const std::string kToyReferenceBody = R"({
 inline const std::string kToyHandoutsReadme =
     "# Handouts\n\n| handout | part |\n| --- | --- |\n| [`T8-toy.md`](T8-toy.md) | lengths |\n"
     "| [`T9-toy.md`](T9-toy.md) | areas |\n\nOrder:\n\n1. **T8** first.\n   Prerequisites: none.\n"
-    "2. **T9**, areas.\n3. Later: T80, not a part.\n";
+    "2. **T9**, areas, after T8.\n3. Later: T80, not a part.\n";
 
 inline void git(const fs::path& tree, const std::string& args) {
   const ProcessResult result =

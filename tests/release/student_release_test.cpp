@@ -93,7 +93,7 @@ TEST_CASE("toy part: joins the release and the leak checks with no change to rel
     CHECK(read_text(toy.out / kReleasedAssignmentsFile).find("T8") == std::string::npos);
     CHECK(read_text(toy.out / "handouts/README.md") ==
           "# Handouts\n\n| handout | part |\n| --- | --- |\n| [`T9-toy.md`](T9-toy.md) | areas |\n"
-          "\nOrder:\n\n1. **T9**, areas.\n2. Later: T80, not a part.\n");
+          "\nOrder:\n\n1. **T9**, areas, after T8.\n2. Later: T80, not a part.\n");
     const std::string scenes = read_text(toy.out / "scenes/README.md");
     CHECK(scenes.find("toy8.json") == std::string::npos);
     CHECK(scenes.find("| `other.json` | T80's, kept |") != std::string::npos);
