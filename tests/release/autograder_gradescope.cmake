@@ -148,7 +148,7 @@ function(read_results case visibility)
 endfunction()
 
 # Runs run_autograder on submission/ as it stands; checks it exits 0 and said it wrote
-# results.json once.
+# results.json once; sets out and seconds (its wall time).
 function(autograde case)
   file(REMOVE_RECURSE ${prefix}/results)
   file(MAKE_DIRECTORY ${prefix}/results)
@@ -163,6 +163,7 @@ function(autograde case)
           write_count EQUAL 1)
   message(STATUS "${case}: run_autograder took ${seconds} s")
   set(out "${out}" PARENT_SCOPE)
+  set(seconds ${seconds} PARENT_SCOPE)  # the caller checks this run's time, not setup.sh's
 endfunction()
 
 function(new_submission)
