@@ -75,5 +75,5 @@ start=$(now)
 wall=$(calc "$(now) - $start")
 score=$(grep -o -m1 "\"score\" *: *[0-9.]*" "$prefix/results/results.json" | grep -o "[0-9.]*$")
 say "run_autograder, the reference: $wall s, score $score;" \
-  "Gradescope's default limit 2400 s: a margin of $(calc "2400 / $wall")x"
+  "Gradescope's default limit 600 s: a margin of $(calc "600 / $wall")x"
 say "load after: $(cut -d' ' -f1-3 /proc/loadavg)"
