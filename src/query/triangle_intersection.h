@@ -1,0 +1,24 @@
+#pragma once
+// Exact triangle-triangle intersection (Guigue and Devillers, "Fast and robust triangle-
+// triangle overlap test using orientation predicates", JGT 2003) on the exact predicates of
+// predicates.h: every decision is the sign of an orient3d or orient2d, so the answer is
+// right for all finite inputs, including the degenerate ones.
+//   - Triangles are closed: touching at a point or along a segment counts as intersecting.
+//   - Coplanar triangles are decided exactly by 2D tests on the projection that drops the
+//     largest coordinate of the normal (a projection that keeps orientations exact).
+//   - A degenerate (zero-area: collinear or repeated corners) triangle is the union of its
+//     three sides; a triangle whose corners coincide is that point.
+//
+// Example:
+//   if (triangles_intersect(p0, p1, p2, q0, q1, q2)) ...
+
+#include <glm/vec3.hpp>
+
+namespace dgp::query {
+
+// Whether closed triangles (p0,p1,p2) and (q0,q1,q2) share at least one point. Exact.
+// The caller passes finite coordinates [O(1)].
+bool triangles_intersect(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& p2,
+                         const glm::dvec3& q0, const glm::dvec3& q1, const glm::dvec3& q2);
+
+}  // namespace dgp::query
