@@ -82,6 +82,15 @@ class TriangleBvh {
   // Counts every crossing with t >= t_min (for inside/outside parity).
   CrossingCount count_crossings(const Ray& ray) const;
 
+  // Calls on(i, j) for every pair of triangles i != j (input indices, each unordered pair
+  // once) whose leaves' boxes overlap: a superset of the pairs whose own boxes overlap, for
+  // self-intersection (defined in bvh_pairs.h) [O(n log n) typical].
+  template <class OnPair>
+  void for_each_leaf_pair(OnPair&& on) const;
+  // The same across two BVHs: i in this one, j in `other`.
+  template <class OnPair>
+  void for_each_leaf_pair(const TriangleBvh& other, OnPair&& on) const;
+
  private:
   struct Node {
     glm::dvec3 lo{0.0}, hi{0.0};

@@ -6,7 +6,7 @@
 // exact rational arithmetic (GMP's mpq_class), where doubles convert without rounding.
 //
 // Example:
-//   int s = orient3d(a, b, c, d);  // > 0: d below the plane of a, b, c seen ccw from above
+//   if (orient3d(a, b, c, d) > 0) ...  // d on the side (b - a) x (c - a) points to
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>

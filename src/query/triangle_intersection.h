@@ -21,4 +21,12 @@ namespace dgp::query {
 bool triangles_intersect(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& p2,
                          const glm::dvec3& q0, const glm::dvec3& q1, const glm::dvec3& q2);
 
+// Whether closed segment s0-s1 (a point when s0 == s1) and closed triangle (a, b, c) share a
+// point. Exact; the building block of the degenerate cases [O(1)].
+bool segment_intersects_triangle(const glm::dvec3& s0, const glm::dvec3& s1, const glm::dvec3& a,
+                                 const glm::dvec3& b, const glm::dvec3& c);
+
+// Whether triangle (a, b, c) has zero area exactly: its corners are collinear or coincide.
+bool is_collinear(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c);
+
 }  // namespace dgp::query

@@ -1,0 +1,127 @@
+// The filter computes the determinant as Shewchuk's orient3d/orient2d do and trusts its sign
+// when |det| exceeds 4e or 8e times the permanent (e = 2^-53): his first-stage bounds
+// (3 + 16e)e and (7 + 56e)e, rounded up so that the slack (at least 2^-953 when the permanent
+// is at least 2^-900) covers the absolute error of any product that underflows. A non-finite
+// result or a permanent below 2^-900 goes to the exact path. The exact path scales every coordinate to an integer by the
+// smallest exponent among them (the determinants are homogeneous, so the sign is kept) and
+// evaluates in GMP integers: no rounding and no gcd work.
+#include "query/predicates.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdint>
+#include <iterator>
+#include <limits>
+
+#include <gmpxx.h>
+
+namespace dgp::query {
+namespace {
+
+constexpr double kEpsilon = 0x1p-53;
+constexpr double kOrient2dBound = 4.0 * kEpsilon;
+constexpr double kOrient3dBound = 8.0 * kEpsilon;
+// Below this the products may underflow and the relative bound no longer holds.
+constexpr double kSmallestTrusted = 0x1p-900;
+
+std::atomic<unsigned long long> exact_calls{0};
+
+int sign_of(double v) { return (v > 0) - (v < 0); }
+
+bool filter_decides(double det, double permanent, double bound) {
+  return permanent >= kSmallestTrusted && std::fabs(det) > bound * permanent &&
+         permanent < std::numeric_limits<double>::infinity() && std::isfinite(det);
+}
+
+// A zero permanent proves a zero determinant when no product can have underflowed: every
+// nonzero difference (exact or not, never rounded to zero) is at least `smallest`.
+template <std::size_t N>
+bool zero_is_exact(const double (&differences)[N], double smallest) {
+  return std::all_of(std::begin(differences), std::end(differences),
+                     [&](double v) { return v == 0 || std::fabs(v) >= smallest; });
+}
+
+// Exact integers m * 2^(e - min_exponent) for doubles m * 2^e (53-bit integer m).
+class ScaledIntegers {
+ public:
+  template <std::size_t N>
+  explicit ScaledIntegers(const double (&values)[N]) {
+    for (double v : values)
+      if (v != 0) min_exponent_ = std::min(min_exponent_, exponent_of(v));
+  }
+  mpz_class operator()(double v) const {
+    if (v == 0) return 0;
+    const int e = exponent_of(v);
+    mpz_class m(std::ldexp(v, -e));  // |m| < 2^53: exact
+    mpz_class scaled;
+    mpz_mul_2exp(scaled.get_mpz_t(), m.get_mpz_t(), static_cast<mp_bitcnt_t>(e - min_exponent_));
+    return scaled;
+  }
+
+ private:
+  static int exponent_of(double v) {
+    int e = 0;
+    std::frexp(v, &e);
+    return e - 53;  // v = m * 2^(e - 53) with m an integer
+  }
+  int min_exponent_ = std::numeric_limits<int>::max();
+};
+
+int exact_orient3d(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
+                   const glm::dvec3& d) {
+  exact_calls.fetch_add(1, std::memory_order_relaxed);
+  const double all[] = {a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z, d.x, d.y, d.z};
+  const ScaledIntegers z(all);
+  const mpz_class bx = z(b.x) - z(a.x), by = z(b.y) - z(a.y), bz = z(b.z) - z(a.z);
+  const mpz_class cx = z(c.x) - z(a.x), cy = z(c.y) - z(a.y), cz = z(c.z) - z(a.z);
+  const mpz_class dx = z(d.x) - z(a.x), dy = z(d.y) - z(a.y), dz = z(d.z) - z(a.z);
+  const mpz_class det =
+      dx * (by * cz - bz * cy) + dy * (bz * cx - bx * cz) + dz * (bx * cy - by * cx);
+  return sgn(det);
+}
+
+int exact_orient2d(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c) {
+  exact_calls.fetch_add(1, std::memory_order_relaxed);
+  const double all[] = {a.x, a.y, b.x, b.y, c.x, c.y};
+  const ScaledIntegers z(all);
+  const mpz_class det = (z(b.x) - z(a.x)) * (z(c.y) - z(a.y)) - (z(b.y) - z(a.y)) * (z(c.x) - z(a.x));
+  return sgn(det);
+}
+
+}  // namespace
+
+int orient3d(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
+             const glm::dvec3& d) {
+  // Shewchuk's form det[a - d, b - d, c - d], which is minus ours.
+  const double adx = a.x - d.x, bdx = b.x - d.x, cdx = c.x - d.x;
+  const double ady = a.y - d.y, bdy = b.y - d.y, cdy = c.y - d.y;
+  const double adz = a.z - d.z, bdz = b.z - d.z, cdz = c.z - d.z;
+  const double bdxcdy = bdx * cdy, cdxbdy = cdx * bdy;
+  const double cdxady = cdx * ady, adxcdy = adx * cdy;
+  const double adxbdy = adx * bdy, bdxady = bdx * ady;
+  const double det =
+      adz * (bdxcdy - cdxbdy) + bdz * (cdxady - adxcdy) + cdz * (adxbdy - bdxady);
+  const double permanent = (std::fabs(bdxcdy) + std::fabs(cdxbdy)) * std::fabs(adz) +
+                           (std::fabs(cdxady) + std::fabs(adxcdy)) * std::fabs(bdz) +
+                           (std::fabs(adxbdy) + std::fabs(bdxady)) * std::fabs(cdz);
+  if (filter_decides(det, permanent, kOrient3dBound)) return -sign_of(det);
+  const double differences[] = {adx, bdx, cdx, ady, bdy, cdy, adz, bdz, cdz};
+  if (permanent == 0 && zero_is_exact(differences, 0x1p-340)) return 0;  // flat grids
+  return exact_orient3d(a, b, c, d);
+}
+
+int orient2d(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c) {
+  const double left = (a.x - c.x) * (b.y - c.y);
+  const double right = (a.y - c.y) * (b.x - c.x);
+  const double det = left - right;
+  const double permanent = std::fabs(left) + std::fabs(right);
+  if (filter_decides(det, permanent, kOrient2dBound)) return sign_of(det);
+  const double differences[] = {a.x - c.x, b.y - c.y, a.y - c.y, b.x - c.x};
+  if (permanent == 0 && zero_is_exact(differences, 0x1p-500)) return 0;
+  return exact_orient2d(a, b, c);
+}
+
+unsigned long long exact_fallback_count() { return exact_calls.load(std::memory_order_relaxed); }
+
+}  // namespace dgp::query

@@ -1,0 +1,191 @@
+// Face pairs whose triangles intersect, found by descending the triangle BVH against itself
+// (or another mesh's) and deciding each candidate pair with the exact tests. Neighbours are
+// decided as CGAL's self_intersections decides them, so the counts compare:
+//   - sharing an edge (two vertices): they intersect only when folded flat onto each other,
+//     that is coplanar with both third corners on the same side of the edge;
+//   - sharing one vertex: they intersect when the side opposite the shared vertex in either
+//     triangle meets the other triangle.
+#include "query/self_intersection.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+
+#include <glm/geometric.hpp>
+
+#include "mesh/errors.h"
+#include "query/bvh.h"
+#include "query/bvh_pairs.h"
+#include "query/predicates.h"
+#include "query/triangle_intersection.h"
+#include "query/witness_point.h"
+
+namespace dgp::query {
+namespace {
+
+struct MeshTriangle {
+  std::array<glm::dvec3, 3> p;
+  std::array<Index, 3> v{kNoIndex, kNoIndex, kNoIndex};
+  glm::dvec3 lo{0.0}, hi{0.0};
+  Index face = kNoIndex;
+};
+
+// The fan triangles of every face, in mesh_triangles' order (so the BVH's indices match).
+std::vector<MeshTriangle> fan_triangles(const Mesh& mesh, const char* caller) {
+  for (Vertex v : mesh.vertices()) {
+    const glm::dvec3 p = v.position();
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+      throw InvalidInput(std::string(caller) + ": vertex " + std::to_string(v.index()) +
+                         " has a non-finite position");
+  }
+  std::vector<MeshTriangle> triangles;
+  triangles.reserve(mesh.n_faces());
+  for (Face f : mesh.faces()) {
+    const Halfedge first = f.halfedge();
+    const Vertex apex = first.vertex();
+    for (Halfedge h = first.next(); h.next() != first; h = h.next()) {
+      MeshTriangle t;
+      t.p = {apex.position(), h.vertex().position(), h.tip().position()};
+      t.v = {apex.index(), h.vertex().index(), h.tip().index()};
+      t.lo = glm::min(glm::min(t.p[0], t.p[1]), t.p[2]);
+      t.hi = glm::max(glm::max(t.p[0], t.p[1]), t.p[2]);
+      t.face = f.index();
+      triangles.push_back(t);
+    }
+  }
+  return triangles;
+}
+
+std::vector<Triangle> bvh_input(const std::vector<MeshTriangle>& triangles) {
+  std::vector<Triangle> out;
+  out.reserve(triangles.size());
+  for (const MeshTriangle& t : triangles) out.push_back({t.p[0], t.p[1], t.p[2], t.face});
+  return out;
+}
+
+bool boxes_overlap(const MeshTriangle& s, const MeshTriangle& t) {
+  return !(s.hi.x < t.lo.x || t.hi.x < s.lo.x || s.hi.y < t.lo.y || t.hi.y < s.lo.y ||
+           s.hi.z < t.lo.z || t.hi.z < s.lo.z);
+}
+
+// Two triangles sharing the edge e0-e1, third corners t and s: folded flat onto each other.
+bool folded_flat(const glm::dvec3& e0, const glm::dvec3& e1, const glm::dvec3& t,
+                 const glm::dvec3& s) {
+  if (orient3d(e0, e1, t, s) != 0) return false;
+  for (int axis = 0; axis < 3; ++axis) {  // a projection that keeps (e0, e1, t) proper
+    auto drop = [axis](const glm::dvec3& p) {
+      return axis == 0 ? glm::dvec2(p.y, p.z) : axis == 1 ? glm::dvec2(p.z, p.x)
+                                                          : glm::dvec2(p.x, p.y);
+    };
+    const int side_t = orient2d(drop(e0), drop(e1), drop(t));
+    if (side_t != 0) return side_t == orient2d(drop(e0), drop(e1), drop(s));
+  }
+  return false;  // (e0, e1, t) has zero area: it lies on the edge's line
+}
+
+// Whether triangles s and t of different faces intersect beyond what they share; if so,
+// `point` receives a point of both.
+bool faces_meet(const MeshTriangle& s, const MeshTriangle& t, glm::dvec3& point) {
+  int shared = 0, si = -1, ti = -1, sj = -1, tj = -1;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (s.v[i] == t.v[j]) {
+        if (shared++ == 0) si = i, ti = j;
+        else sj = i, tj = j;
+      }
+  if (shared == 0) {
+    if (!triangles_intersect(s.p[0], s.p[1], s.p[2], t.p[0], t.p[1], t.p[2])) return false;
+    point = witness_point(s.p, t.p);
+    return true;
+  }
+  if (shared == 1) {
+    const glm::dvec3 &s0 = s.p[(si + 1) % 3], &s1 = s.p[(si + 2) % 3];
+    const glm::dvec3 &t0 = t.p[(ti + 1) % 3], &t1 = t.p[(ti + 2) % 3];
+    if (segment_intersects_triangle(t0, t1, s.p[0], s.p[1], s.p[2])) {
+      point = witness_point(t0, t1, s.p);
+      return true;
+    }
+    if (segment_intersects_triangle(s0, s1, t.p[0], t.p[1], t.p[2])) {
+      point = witness_point(s0, s1, t.p);
+      return true;
+    }
+    return false;
+  }
+  if (shared == 3) {  // the same three vertices: the faces coincide
+    point = (s.p[0] + s.p[1] + s.p[2]) / 3.0;
+    return true;
+  }
+  const glm::dvec3 &e0 = s.p[si], &e1 = s.p[sj];
+  const glm::dvec3& third_s = s.p[3 - si - sj];
+  const glm::dvec3& third_t = t.p[3 - ti - tj];
+  if (!folded_flat(e0, e1, third_s, third_t)) return false;
+  point = folded_witness_point(e0, e1, third_s, third_t);
+  return true;
+}
+
+void sort_pairs(std::vector<FacePair>& pairs) {
+  std::sort(pairs.begin(), pairs.end(), [](const FacePair& x, const FacePair& y) {
+    return x.a != y.a ? x.a < y.a : x.b < y.b;
+  });
+  // Faces of several fan triangles may meet more than once: keep the first point.
+  pairs.erase(std::unique(pairs.begin(), pairs.end(),
+                          [](const FacePair& x, const FacePair& y) {
+                            return x.a == y.a && x.b == y.b;
+                          }),
+              pairs.end());
+}
+
+// Adds the pair of triangles i and j of `triangles` when their faces differ and meet.
+void test_self_pair(const std::vector<MeshTriangle>& triangles, Index i, Index j,
+                    std::vector<FacePair>& pairs) {
+  const MeshTriangle& s = triangles[i];
+  const MeshTriangle& t = triangles[j];
+  if (s.face == t.face || !boxes_overlap(s, t)) return;
+  glm::dvec3 point{0.0};
+  if (!faces_meet(s, t, point)) return;
+  pairs.push_back({std::min(s.face, t.face), std::max(s.face, t.face), point});
+}
+
+}  // namespace
+
+std::vector<FacePair> self_intersections(const Mesh& mesh) {
+  const std::vector<MeshTriangle> triangles = fan_triangles(mesh, "self_intersections");
+  std::vector<FacePair> pairs;
+  if (triangles.empty()) return pairs;
+  const TriangleBvh bvh(bvh_input(triangles));
+  bvh.for_each_leaf_pair([&](Index i, Index j) { test_self_pair(triangles, i, j, pairs); });
+  sort_pairs(pairs);
+  return pairs;
+}
+
+std::vector<FacePair> self_intersections_brute_force(const Mesh& mesh) {
+  const std::vector<MeshTriangle> triangles =
+      fan_triangles(mesh, "self_intersections_brute_force");
+  std::vector<FacePair> pairs;
+  for (Index i = 0; i < triangles.size(); ++i)
+    for (Index j = i + 1; j < triangles.size(); ++j) test_self_pair(triangles, i, j, pairs);
+  sort_pairs(pairs);
+  return pairs;
+}
+
+std::vector<FacePair> intersections(const Mesh& a, const Mesh& b) {
+  const std::vector<MeshTriangle> ta = fan_triangles(a, "intersections");
+  const std::vector<MeshTriangle> tb = fan_triangles(b, "intersections");
+  std::vector<FacePair> pairs;
+  if (ta.empty() || tb.empty()) return pairs;
+  const TriangleBvh bvh_a(bvh_input(ta));
+  const TriangleBvh bvh_b(bvh_input(tb));
+  bvh_a.for_each_leaf_pair(bvh_b, [&](Index i, Index j) {
+    const MeshTriangle& s = ta[i];
+    const MeshTriangle& t = tb[j];
+    if (!boxes_overlap(s, t) ||
+        !triangles_intersect(s.p[0], s.p[1], s.p[2], t.p[0], t.p[1], t.p[2]))
+      return;
+    pairs.push_back({s.face, t.face, witness_point(s.p, t.p)});
+  });
+  sort_pairs(pairs);
+  return pairs;
+}
+
+}  // namespace dgp::query
