@@ -84,6 +84,60 @@ bool folded_flat(const glm::dvec3& e0, const glm::dvec3& e1, const glm::dvec3& t
   return false;  // (e0, e1, t) has zero area: it lies on the edge's line
 }
 
+// Collinear points v, e, c: e and c lie on the same side of v (both differ from v).
+bool same_ray(const glm::dvec3& v, const glm::dvec3& e, const glm::dvec3& c) {
+  if (e == v || c == v) return false;
+  for (int k = 0; k < 3; ++k)
+    if ((e[k] > v[k] && c[k] < v[k]) || (e[k] < v[k] && c[k] > v[k])) return false;
+  return true;
+}
+
+// Point x on the line of e0-e1 lies past e1 (not in the closed segment, on e1's side).
+bool beyond(const glm::dvec3& e0, const glm::dvec3& e1, const glm::dvec3& x) {
+  return same_ray(e0, e1, x) && x != e1 && !same_ray(e1, e0, x);
+}
+
+const glm::dvec3& closer_to(const glm::dvec3& p, const glm::dvec3& x, const glm::dvec3& y) {
+  return glm::distance(p, x) <= glm::distance(p, y) ? x : y;
+}
+
+// Segment v-e (v a corner of triangle (v, c, d)) meets that triangle in more than v. For a
+// proper triangle the part beyond v ends at e inside it or on the far side c-d.
+bool leaves_vertex_into(const glm::dvec3& v, const glm::dvec3& e, const glm::dvec3& c,
+                        const glm::dvec3& d) {
+  if (e == v) return false;
+  if (is_collinear(v, c, d))  // the union of v-c and v-d
+    return (is_collinear(v, e, c) && same_ray(v, e, c)) ||
+           (is_collinear(v, e, d) && same_ray(v, e, d));
+  return segment_intersects_triangle(e, e, v, c, d) || segment_intersects_triangle(v, e, c, d, d);
+}
+
+// Triangles (v, a, b) and (v, c, d) share a point other than v. Proper ones as CGAL decides
+// (the side opposite v in one meets the other); a zero-area one is the union of the
+// segments v-a and v-b, so its far side through v does not count by itself.
+bool meets_beyond_vertex(const glm::dvec3& v, const glm::dvec3& a, const glm::dvec3& b,
+                         const glm::dvec3& c, const glm::dvec3& d) {
+  if (is_collinear(v, a, b)) return leaves_vertex_into(v, a, c, d) || leaves_vertex_into(v, b, c, d);
+  if (is_collinear(v, c, d)) return leaves_vertex_into(v, c, a, b) || leaves_vertex_into(v, d, a, b);
+  return segment_intersects_triangle(c, d, v, a, b) || segment_intersects_triangle(a, b, v, c, d);
+}
+
+// A point of both, off the shared corner si of s / ti of t where the geometry allows.
+glm::dvec3 witness_beyond_vertex(const TriangleCorners& s, int si, const TriangleCorners& t,
+                                 int ti) {
+  const glm::dvec3 &a = s[(si + 1) % 3], &b = s[(si + 2) % 3];
+  const glm::dvec3 &c = t[(ti + 1) % 3], &d = t[(ti + 2) % 3];
+  if (segment_intersects_triangle(c, d, s[0], s[1], s[2])) return witness_point(c, d, s);
+  if (segment_intersects_triangle(a, b, t[0], t[1], t[2])) return witness_point(a, b, t);
+  // Zero-area cases meeting along a segment from the shared corner: halfway along it.
+  const glm::dvec3& v = s[si];
+  for (const glm::dvec3* e : {&a, &b, &c, &d})
+    if (*e != v && segment_intersects_triangle(*e, *e, s[0], s[1], s[2]) &&
+        segment_intersects_triangle(*e, *e, t[0], t[1], t[2]))
+      return *e;
+  return v;
+}
+
 // Whether triangles s and t of different faces intersect beyond what they share; if so,
 // `point` receives a point of both.
 bool faces_meet(const MeshTriangle& s, const MeshTriangle& t, glm::dvec3& point) {
@@ -100,17 +154,11 @@ bool faces_meet(const MeshTriangle& s, const MeshTriangle& t, glm::dvec3& point)
     return true;
   }
   if (shared == 1) {
-    const glm::dvec3 &s0 = s.p[(si + 1) % 3], &s1 = s.p[(si + 2) % 3];
-    const glm::dvec3 &t0 = t.p[(ti + 1) % 3], &t1 = t.p[(ti + 2) % 3];
-    if (segment_intersects_triangle(t0, t1, s.p[0], s.p[1], s.p[2])) {
-      point = witness_point(t0, t1, s.p);
-      return true;
-    }
-    if (segment_intersects_triangle(s0, s1, t.p[0], t.p[1], t.p[2])) {
-      point = witness_point(s0, s1, t.p);
-      return true;
-    }
-    return false;
+    if (!meets_beyond_vertex(s.p[si], s.p[(si + 1) % 3], s.p[(si + 2) % 3], t.p[(ti + 1) % 3],
+                             t.p[(ti + 2) % 3]))
+      return false;
+    point = witness_beyond_vertex(s.p, si, t.p, ti);
+    return true;
   }
   if (shared == 3) {  // the same three vertices: the faces coincide
     point = (s.p[0] + s.p[1] + s.p[2]) / 3.0;
@@ -119,6 +167,15 @@ bool faces_meet(const MeshTriangle& s, const MeshTriangle& t, glm::dvec3& point)
   const glm::dvec3 &e0 = s.p[si], &e1 = s.p[sj];
   const glm::dvec3& third_s = s.p[3 - si - sj];
   const glm::dvec3& third_t = t.p[3 - ti - tj];
+  if (is_collinear(e0, e1, third_s) && is_collinear(e0, e1, third_t)) {
+    // Both on the edge's line: they overlap beyond the edge when both pass the same end.
+    const bool past_e1 = beyond(e0, e1, third_s) && beyond(e0, e1, third_t);
+    const bool past_e0 = beyond(e1, e0, third_s) && beyond(e1, e0, third_t);
+    if (!past_e1 && !past_e0) return false;
+    point = past_e1 ? 0.5 * (e1 + closer_to(e1, third_s, third_t)) :
+                      0.5 * (e0 + closer_to(e0, third_s, third_t));
+    return true;
+  }
   if (!folded_flat(e0, e1, third_s, third_t)) return false;
   point = folded_witness_point(e0, e1, third_s, third_t);
   return true;

@@ -39,3 +39,10 @@ if(TARGET dgp)
   dgp_cli_test("compare without B" CODE 2 ARGS compare scenes/cow.off STDERR_LINES 1)
   dgp_cli_test("help compare" CODE 0 ARGS compare --help STDOUT "Usage: .*dgp compare")
 endif()
+
+# Exact predicates, the triangle-triangle test, mesh self-intersection (GMP: the predicates'
+# tests compare with an independent exact evaluation in rationals).
+pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx)
+dgp_add_test(intersection_test query/predicates_test.cpp query/triangle_intersection_test.cpp
+             query/self_intersection_test.cpp)
+target_link_libraries(intersection_test PRIVATE dgp_query PkgConfig::GMPXX)
