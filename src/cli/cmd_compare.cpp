@@ -1,6 +1,7 @@
 // dgp compare A B [--samples N] [--seed S] [--json]: the distance between two meshes
 // (Hausdorff both ways, mean, RMS: area-uniform samples plus vertices, relative to the
-// bounding-box diagonal of A) and their quality tables side by side.
+// bounding-box diagonal of A), whether they intersect (query/self_intersection.h:
+// intersections) and their quality tables side by side.
 
 #include <cstdio>
 #include <iostream>
@@ -15,6 +16,7 @@
 #include "cli/commands.h"
 #include "mesh/quality.h"
 #include "query/distance.h"
+#include "query/self_intersection.h"
 
 namespace dgp::cli {
 namespace {
@@ -93,7 +95,8 @@ std::string number(double value) {
   return buffer;
 }
 
-nlohmann::ordered_json compare_json(const CompareArgs& args, const query::MeshDistance& d) {
+nlohmann::ordered_json compare_json(const CompareArgs& args, const query::MeshDistance& d,
+                                    const std::vector<query::FacePair>& crossing) {
   return {{"a", args.a},
           {"b", args.b},
           {"hausdorff", d.relative(d.hausdorff)},
@@ -103,7 +106,22 @@ nlohmann::ordered_json compare_json(const CompareArgs& args, const query::MeshDi
           {"rms", d.relative(d.rms)},
           {"diagonal", d.diagonal},
           {"samples", d.samples},
-          {"seed", d.seed}};
+          {"seed", d.seed},
+          {"intersect", !crossing.empty()},
+          {"intersecting_pairs", crossing.size()}};
+}
+
+// "no", or "yes: N face pairs, e.g. face F of A and face G of B at (x, y, z)".
+std::string intersection_line(const std::vector<query::FacePair>& crossing) {
+  if (crossing.empty()) return "no";
+  char point[96];
+  const query::FacePair& first = crossing.front();
+  std::snprintf(point, sizeof point, "(%.9g, %.9g, %.9g)", first.point.x, first.point.y,
+                first.point.z);
+  return "yes: " + std::to_string(crossing.size()) +
+         (crossing.size() == 1 ? " face pair" : " face pairs") + ", e.g. face " +
+         std::to_string(first.a) + " of A and face " + std::to_string(first.b) + " of B at " +
+         point;
 }
 
 // load_mesh, and \throw IOError naming the file when the mesh has no faces (exit 2).
@@ -117,8 +135,9 @@ int run_compare(const CompareArgs& args) {
   const Mesh a = load_with_faces(args.a);
   const Mesh b = load_with_faces(args.b);
   const query::MeshDistance d = query::mesh_distance(a, b, {args.samples, args.seed});
+  const std::vector<query::FacePair> crossing = query::intersections(a, b);
   if (args.json) {
-    std::cout << compare_json(args, d).dump(2) << '\n';
+    std::cout << compare_json(args, d, crossing).dump(2) << '\n';
     return kSuccess;
   }
   std::cout << "A: " << args.a << " (" << count_summary(a) << ")\n"
@@ -130,6 +149,7 @@ int run_compare(const CompareArgs& args) {
             << "  hausdorff B to A      " << number(d.relative(d.hausdorff_b_to_a)) << '\n'
             << "  mean                  " << number(d.relative(d.mean)) << '\n'
             << "  rms                   " << number(d.relative(d.rms)) << '\n'
+            << "intersect: " << intersection_line(crossing) << '\n'
             << side_by_side(a, b);
   return kSuccess;
 }
@@ -148,10 +168,12 @@ Command add_compare_command(CLI::App& app) {
   sub->add_option("--seed", args->seed, "random seed of the sampling (default 1)");
   sub->add_flag("--json", args->json,
                 "print one JSON object: hausdorff, hausdorff_a_to_b, hausdorff_b_to_a, mean, "
-                "rms (relative to A's diagonal), diagonal, samples, seed");
+                "rms (relative to A's diagonal), diagonal, samples, seed, intersect, "
+                "intersecting_pairs");
   sub->footer(
       "Each mesh contributes SAMPLES points drawn uniformly by area plus its vertices; each\n"
       "point's distance to the other mesh is exact. Mean and RMS are over both sides' points.\n"
+      "'intersect' says whether a face of A and a face of B share a point (exact test).\n"
       "Exit status: 0 compared, 1 a file is not a manifold mesh, 2 unreadable file, a mesh\n"
       "without faces or bad usage.");
   return {sub, [args] { return run_guarded(args->a, [&] { return run_compare(*args); }); }};

@@ -4,7 +4,8 @@
 // with polygons is checked on a copy triangulated by the reference's triangulate_face.
 // Exit 1 if any check disagrees, else 2 if any file could not be checked, else 0.
 // dgp crosscheck subdivision FILE... : the reference's Loop and Catmull-Clark against
-// OpenMesh's LoopT and CatmullClarkT (crosscheck/subdivision_check.h), same exit codes.
+// OpenMesh's LoopT and CatmullClarkT (crosscheck/subdivision_check.h), same exit codes; it
+// also reports the self-intersecting face pairs before and after (gaining some fails).
 
 #include <cstddef>
 #include <cstdint>
@@ -100,7 +101,8 @@ int check_scheme(const std::string& file, const Mesh& mesh, SubdivisionScheme sc
             << " edges, " << r.faces << " faces; " << r.compared << " positions compared, max "
             << r.max_deviation << " of the diagonal";
   if (!is_loop) std::cout << "; " << r.excluded << " excluded by the " << kCatmullClarkBoundaryRule;
-  std::cout << ")\n";
+  std::cout << "; self-intersecting face pairs: input " << r.self_intersections_before
+            << ", ours " << r.self_intersections_after << ")\n";
   if (!r.passed) std::cout << file << ": first disagreement: " << r.first_disagreement << '\n';
   return r.passed ? kSuccess : kInvalid;
 }

@@ -9,4 +9,4 @@ add_library(dgp_crosscheck
   subdivision_check.cpp
 )
 target_include_directories(dgp_crosscheck PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(dgp_crosscheck PUBLIC dgp_assignment OpenMeshCore)
+target_link_libraries(dgp_crosscheck PUBLIC dgp_assignment OpenMeshCore PRIVATE dgp_query)

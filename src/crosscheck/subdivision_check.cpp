@@ -19,6 +19,7 @@
 #include "crosscheck/face_sets.h"
 #include "mesh/errors.h"
 #include "mesh/geometry.h"
+#include "query/self_intersection.h"
 
 namespace dgp {
 namespace {
@@ -104,6 +105,7 @@ class Session {
     report_.vertices = ours_.n_vertices();
     report_.edges = ours_.n_edges();
     report_.faces = ours_.n_faces();
+    if (report_.passed) report_.self_intersections_after = query::self_intersections(ours_).size();
     return report_;
   }
 
@@ -287,8 +289,18 @@ SubdivisionCheckReport crosscheck_subdivision(const Mesh& mesh,
       if (!f.is_triangle())
         throw InvalidInput("crosscheck_subdivision: loop_subdivide takes triangle meshes only; " +
                            to_string(f) + " has degree " + std::to_string(f.degree()));
-  if (options.scheme == SubdivisionScheme::loop) return Session<OmTriMesh>(mesh, options).run();
-  return Session<OmPolyMesh>(mesh, options).run();
+  const std::size_t before = query::self_intersections(mesh).size();
+  SubdivisionCheckReport report = options.scheme == SubdivisionScheme::loop
+                                      ? Session<OmTriMesh>(mesh, options).run()
+                                      : Session<OmPolyMesh>(mesh, options).run();
+  report.self_intersections_before = before;
+  if (report.passed && before == 0 && report.self_intersections_after > 0) {
+    report.passed = false;
+    report.first_disagreement = "the input has no self-intersections, ours after level " +
+                                std::to_string(options.levels) + " has " +
+                                std::to_string(report.self_intersections_after) + " face pairs";
+  }
+  return report;
 }
 
 }  // namespace dgp

@@ -47,3 +47,16 @@ execute_process(COMMAND "${DGP}" compare scenes/cow.off "${WORK}/points.obj" RES
 if(NOT code EQUAL 2 OR NOT err MATCHES "^dgp: error: [^\n]*points[.]obj[^\n]*\n$")
   message(FATAL_ERROR "points only: exit ${code}, stderr '${err}'")
 endif()
+
+# Whether they intersect: a mesh meets itself; the grid and the moved grid do not meet.
+dgp_run(0 json compare --json --samples 100 scenes/nefertiti.off scenes/nefertiti.off)
+json_get("${json}" intersect meets)
+if(NOT meets)
+  message(FATAL_ERROR "nefertiti vs itself: expected intersect true\n${json}")
+endif()
+dgp_run(0 json compare --json --samples 100 "${WORK}/grid.obj" "${WORK}/grid_up.obj")
+json_get("${json}" intersect meets)
+json_get("${json}" intersecting_pairs pairs)
+if(meets OR NOT pairs EQUAL 0)
+  message(FATAL_ERROR "grid vs moved grid: expected intersect false, 0 pairs\n${json}")
+endif()

@@ -38,6 +38,45 @@ if(TARGET dgp)
                STDERR_LINES 1)
   dgp_cli_test("compare without B" CODE 2 ARGS compare scenes/cow.off STDERR_LINES 1)
   dgp_cli_test("help compare" CODE 0 ARGS compare --help STDOUT "Usage: .*dgp compare")
+
+  # dgp validate --self-intersections and dgp compare's intersection line.
+  set(fan tests/query/data/fan_crossing.obj)
+  dgp_cli_test("validate --self-intersections names the pair" CODE 1
+               ARGS validate ${fan} --self-intersections
+               STDOUT "^${fan}: faces 0 and 2 intersect at \\(0.5, 0.5, 0\\)\n${fan}: self-intersecting \\(1 face pair; 5 vertices")
+  dgp_cli_test("validate --self-intersections none" CODE 0
+               ARGS validate scenes/nefertiti.off --self-intersections
+               STDOUT "^scenes/nefertiti.off: valid \\(299 vertices, 860 edges, 562 faces\\), no self-intersections\n$")
+  string(REPEAT "scenes/cow.off: faces [0-9]+ and [0-9]+ intersect at [^\n]*\n" 10 ten_pairs)
+  dgp_cli_test("validate --self-intersections lists the first ten" CODE 1
+               ARGS validate scenes/cow.off --self-intersections
+               STDOUT "^${ten_pairs}scenes/cow.off: [.][.][.] and [0-9]+ more")
+  dgp_cli_test("validate --self-intersections --max 1" CODE 1
+               ARGS validate scenes/cow.off --self-intersections --max 1
+               STDOUT "^[^\n]*intersect at [^\n]*\n[^\n]*[.][.][.] and [0-9]+ more")
+  dgp_cli_test("validate --json needs --self-intersections" CODE 2
+               ARGS validate scenes/cow.off --json STDERR_LINES 1)
+  dgp_cli_test("validate --self-intersections non-finite" CODE 2
+               ARGS validate ${bad}/nan.obj --self-intersections STDERR_LINES 1)
+  dgp_cli_test("validate --self-intersections no faces" CODE 0
+               ARGS validate tests/query/data/no_faces.off --self-intersections --allow-isolated
+               STDOUT "no self-intersections")
+  dgp_cli_test("compare reports an intersection" CODE 0
+               ARGS compare --samples 100 ${fan} ${fan}
+               STDOUT "\nintersect: yes: 9 face pairs, e[.]g[.] face 0 of A and face 0 of B")
+  add_test(NAME "cli: validate --self-intersections --json"
+           COMMAND ${CMAKE_COMMAND} -DDGP=$<TARGET_FILE:dgp>
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/query/validate_self_json.cmake
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties("cli: validate --self-intersections --json" PROPERTIES LABELS cli)
+  if(TARGET dgp_crosscheck)
+    dgp_cli_test("crosscheck subdivision reports self-intersections" CODE 0
+                 ARGS crosscheck subdivision scenes/nefertiti.off --scheme loop
+                 STDOUT "agree [^\n]*; self-intersecting face pairs: input 0, ours 0\\)\n$")
+    dgp_cli_test("crosscheck subdivision counts the input's self-intersections" CODE 0
+                 ARGS crosscheck subdivision ${fan} --scheme loop
+                 STDOUT "agree [^\n]*; self-intersecting face pairs: input 1, ours [0-9]+\\)\n$")
+  endif()
 endif()
 
 # Exact predicates, the triangle-triangle test, mesh self-intersection (GMP: the predicates'
