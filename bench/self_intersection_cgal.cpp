@@ -2,7 +2,8 @@
 // Polygon_mesh_processing::self_intersections (Epick, sequential), in the same run on the
 // same meshes: a 1.3M-face icosphere without intersections and any mesh files given.
 // Prints, per mesh, both pair counts, whether the pair sets are equal, and the median wall
-// time of RUNS alternating runs of each. Exit 1 when a pair set differs.
+// time of RUNS alternating runs of each, and how many of our predicate calls per run fell
+// through to exact arithmetic. Exit 1 when a pair set differs.
 //
 //   dgp_bench_self_intersection [--runs N] [--levels L] [FILE...]
 //
@@ -24,6 +25,7 @@
 
 #include "mesh/io.h"
 #include "mesh/primitives.h"
+#include "query/predicates.h"
 #include "query/self_intersection.h"
 #include "query/triangle_intersection.h"
 
@@ -77,6 +79,7 @@ bool compare_one(const std::string& name, const dgp::Mesh& mesh, int runs) {
     degenerate += collinear[f.index()];
   }
   Side ours, cgal;
+  const unsigned long long exact_before = dgp::query::exact_fallback_count();
   for (int run = 0; run < runs; ++run) {
     auto start = std::chrono::steady_clock::now();
     const std::vector<dgp::query::FacePair> found = dgp::query::self_intersections(mesh);
@@ -96,10 +99,11 @@ bool compare_one(const std::string& name, const dgp::Mesh& mesh, int runs) {
     std::sort(cgal.pairs.begin(), cgal.pairs.end());
   }
   const bool same = ours.pairs == cgal.pairs;
+  const double exact = double(dgp::query::exact_fallback_count() - exact_before) / runs;
   const double t_ours = median(ours.times), t_cgal = median(cgal.times);
-  std::printf("%-22s %9zu %6zu %9zu %9zu %5s %10.1f %10.1f %6.2f\n", name.c_str(),
+  std::printf("%-22s %9zu %6zu %9zu %9zu %5s %10.1f %10.1f %6.2f %9.0f\n", name.c_str(),
               std::size_t(mesh.n_faces()), degenerate, ours.pairs.size(), cgal.pairs.size(),
-              same ? "yes" : "NO", 1e3 * t_ours, 1e3 * t_cgal, t_ours / t_cgal);
+              same ? "yes" : "NO", 1e3 * t_ours, 1e3 * t_cgal, t_ours / t_cgal, exact);
   std::fflush(stdout);
   return same;
 }
@@ -120,8 +124,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::printf("median of %d alternating runs each; times in ms\n", runs);
-  std::printf("%-22s %9s %6s %9s %9s %5s %10s %10s %6s\n", "mesh", "faces", "degen", "ours",
-              "CGAL", "same", "ours ms", "CGAL ms", "ratio");
+  std::printf("%-22s %9s %6s %9s %9s %5s %10s %10s %6s %9s\n", "mesh", "faces", "degen", "ours",
+              "CGAL", "same", "ours ms", "CGAL ms", "ratio", "exact");
   bool all_same = compare_one("icosphere(" + std::to_string(levels) + ")",
                               dgp::icosphere(levels), runs);
   for (const std::string& file : files) {

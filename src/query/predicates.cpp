@@ -4,7 +4,12 @@
 // is at least 2^-900) covers the absolute error of any product that underflows. A non-finite
 // result or a permanent below 2^-900 goes to the exact path. The exact path scales every coordinate to an integer by the
 // smallest exponent among them (the determinants are homogeneous, so the sign is kept) and
-// evaluates in GMP integers: no rounding and no gcd work.
+// evaluates in GMP integers: no rounding and no gcd work. Before that, the common case of
+// exactly coplanar mesh faces (the filter cannot decide a zero) takes a cheaper exact path:
+// when every coordinate difference is itself exact and of moderate magnitude, the
+// determinant is a sum of products of three doubles, each split without error into four
+// doubles (fma), and summed without error into an expansion (Shewchuk's grow_expansion),
+// whose largest component has the determinant's sign. No allocation.
 #include "query/predicates.h"
 
 #include <algorithm>
@@ -68,6 +73,59 @@ class ScaledIntegers {
   int min_exponent_ = std::numeric_limits<int>::max();
 };
 
+// x + y == a - b exactly; y == 0 when the subtraction was exact.
+double difference_error(double a, double b, double x) {
+  const double b_virtual = a - x, a_virtual = x + b_virtual;
+  return (a - a_virtual) + (b_virtual - b);
+}
+
+// A nonoverlapping expansion (increasing magnitude) grown one double at a time, exactly.
+class Expansion {
+ public:
+  void add(double b) {
+    double q = b;
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < size_; ++i) {
+      const double sum = q + terms_[i];
+      const double b_virtual = sum - q, a_virtual = sum - b_virtual;
+      const double error = (q - a_virtual) + (terms_[i] - b_virtual);
+      q = sum;
+      if (error != 0) terms_[kept++] = error;
+    }
+    if (q != 0) terms_[kept++] = q;
+    size_ = kept;
+  }
+  // Adds the product x * y * z exactly (four doubles).
+  void add_product(double x, double y, double z) {
+    const double xy = x * y, xy_error = std::fma(x, y, -xy);
+    const double high = xy * z, high_error = std::fma(xy, z, -high);
+    const double low = xy_error * z, low_error = std::fma(xy_error, z, -low);
+    add(low_error), add(high_error), add(low), add(high);
+  }
+  void add_product(double x, double y) {
+    const double xy = x * y;
+    add(std::fma(x, y, -xy)), add(xy);
+  }
+  int sign() const { return size_ == 0 ? 0 : sign_of(terms_[size_ - 1]); }
+
+ private:
+  double terms_[64] = {};  // 6 products of 4 doubles grow to at most 24 terms
+  std::size_t size_ = 0;
+};
+
+// The differences are exact and no product of up to three of them can overflow or lose
+// bits to underflow.
+template <std::size_t N>
+bool expansion_path_applies(const double (&values)[N], const double (&differences)[N],
+                            const double (&minuends)[N], double lo, double hi) {
+  for (std::size_t i = 0; i < N; ++i) {
+    const double v = std::fabs(differences[i]);
+    if (v != 0 && (v < lo || v > hi)) return false;
+    if (difference_error(minuends[i], values[i], differences[i]) != 0) return false;
+  }
+  return true;
+}
+
 int exact_orient3d(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
                    const glm::dvec3& d) {
   exact_calls.fetch_add(1, std::memory_order_relaxed);
@@ -108,6 +166,16 @@ int orient3d(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
   if (filter_decides(det, permanent, kOrient3dBound)) return -sign_of(det);
   const double differences[] = {adx, bdx, cdx, ady, bdy, cdy, adz, bdz, cdz};
   if (permanent == 0 && zero_is_exact(differences, 0x1p-340)) return 0;  // flat grids
+  const double minuends[] = {a.x, b.x, c.x, a.y, b.y, c.y, a.z, b.z, c.z};
+  const double subtrahends[] = {d.x, d.x, d.x, d.y, d.y, d.y, d.z, d.z, d.z};
+  if (expansion_path_applies(subtrahends, differences, minuends, 0x1p-300, 0x1p300)) {
+    exact_calls.fetch_add(1, std::memory_order_relaxed);
+    Expansion e;  // Shewchuk's det[a - d, b - d, c - d] term by term, negated for ours
+    e.add_product(-adz, bdx, cdy), e.add_product(adz, cdx, bdy);
+    e.add_product(-bdz, cdx, ady), e.add_product(bdz, adx, cdy);
+    e.add_product(-cdz, adx, bdy), e.add_product(cdz, bdx, ady);
+    return e.sign();
+  }
   return exact_orient3d(a, b, c, d);
 }
 
@@ -119,6 +187,15 @@ int orient2d(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c) {
   if (filter_decides(det, permanent, kOrient2dBound)) return sign_of(det);
   const double differences[] = {a.x - c.x, b.y - c.y, a.y - c.y, b.x - c.x};
   if (permanent == 0 && zero_is_exact(differences, 0x1p-500)) return 0;
+  const double minuends[] = {a.x, b.y, a.y, b.x};
+  const double subtrahends[] = {c.x, c.y, c.y, c.x};
+  if (expansion_path_applies(subtrahends, differences, minuends, 0x1p-450, 0x1p450)) {
+    exact_calls.fetch_add(1, std::memory_order_relaxed);
+    Expansion e;
+    e.add_product(differences[0], differences[1]);
+    e.add_product(-differences[2], differences[3]);
+    return e.sign();
+  }
   return exact_orient2d(a, b, c);
 }
 

@@ -29,6 +29,7 @@ struct MeshTriangle {
   std::array<Index, 3> v{kNoIndex, kNoIndex, kNoIndex};
   glm::dvec3 lo{0.0}, hi{0.0};
   Index face = kNoIndex;
+  bool flat = false;  // zero area (is_collinear)
 };
 
 // The fan triangles of every face, in mesh_triangles' order (so the BVH's indices match).
@@ -51,6 +52,7 @@ std::vector<MeshTriangle> fan_triangles(const Mesh& mesh, const char* caller) {
       t.lo = glm::min(glm::min(t.p[0], t.p[1]), t.p[2]);
       t.hi = glm::max(glm::max(t.p[0], t.p[1]), t.p[2]);
       t.face = f.index();
+      t.flat = is_collinear(t.p[0], t.p[1], t.p[2]);
       triangles.push_back(t);
     }
   }
@@ -116,10 +118,12 @@ bool leaves_vertex_into(const glm::dvec3& v, const glm::dvec3& e, const glm::dve
 // (the side opposite v in one meets the other); a zero-area one is the union of the
 // segments v-a and v-b, so its far side through v does not count by itself.
 bool meets_beyond_vertex(const glm::dvec3& v, const glm::dvec3& a, const glm::dvec3& b,
-                         const glm::dvec3& c, const glm::dvec3& d) {
-  if (is_collinear(v, a, b)) return leaves_vertex_into(v, a, c, d) || leaves_vertex_into(v, b, c, d);
-  if (is_collinear(v, c, d)) return leaves_vertex_into(v, c, a, b) || leaves_vertex_into(v, d, a, b);
-  return segment_intersects_triangle(c, d, v, a, b) || segment_intersects_triangle(a, b, v, c, d);
+                         bool first_flat, const glm::dvec3& c, const glm::dvec3& d,
+                         bool second_flat) {
+  if (first_flat) return leaves_vertex_into(v, a, c, d) || leaves_vertex_into(v, b, c, d);
+  if (second_flat) return leaves_vertex_into(v, c, a, b) || leaves_vertex_into(v, d, a, b);
+  return segment_intersects_triangle(c, d, v, a, b, false) ||
+         segment_intersects_triangle(a, b, v, c, d, false);
 }
 
 // A point of both, off the shared corner si of s / ti of t where the geometry allows.
@@ -149,13 +153,14 @@ bool faces_meet(const MeshTriangle& s, const MeshTriangle& t, glm::dvec3& point)
         else sj = i, tj = j;
       }
   if (shared == 0) {
-    if (!triangles_intersect(s.p[0], s.p[1], s.p[2], t.p[0], t.p[1], t.p[2])) return false;
+    if (!triangles_intersect(s.p[0], s.p[1], s.p[2], s.flat, t.p[0], t.p[1], t.p[2], t.flat))
+      return false;
     point = witness_point(s.p, t.p);
     return true;
   }
   if (shared == 1) {
-    if (!meets_beyond_vertex(s.p[si], s.p[(si + 1) % 3], s.p[(si + 2) % 3], t.p[(ti + 1) % 3],
-                             t.p[(ti + 2) % 3]))
+    if (!meets_beyond_vertex(s.p[si], s.p[(si + 1) % 3], s.p[(si + 2) % 3], s.flat,
+                             t.p[(ti + 1) % 3], t.p[(ti + 2) % 3], t.flat))
       return false;
     point = witness_beyond_vertex(s.p, si, t.p, ti);
     return true;
@@ -167,7 +172,7 @@ bool faces_meet(const MeshTriangle& s, const MeshTriangle& t, glm::dvec3& point)
   const glm::dvec3 &e0 = s.p[si], &e1 = s.p[sj];
   const glm::dvec3& third_s = s.p[3 - si - sj];
   const glm::dvec3& third_t = t.p[3 - ti - tj];
-  if (is_collinear(e0, e1, third_s) && is_collinear(e0, e1, third_t)) {
+  if (s.flat && t.flat) {
     // Both on the edge's line: they overlap beyond the edge when both pass the same end.
     const bool past_e1 = beyond(e0, e1, third_s) && beyond(e0, e1, third_t);
     const bool past_e0 = beyond(e1, e0, third_s) && beyond(e1, e0, third_t);
@@ -237,7 +242,7 @@ std::vector<FacePair> intersections(const Mesh& a, const Mesh& b) {
     const MeshTriangle& s = ta[i];
     const MeshTriangle& t = tb[j];
     if (!boxes_overlap(s, t) ||
-        !triangles_intersect(s.p[0], s.p[1], s.p[2], t.p[0], t.p[1], t.p[2]))
+        !triangles_intersect(s.p[0], s.p[1], s.p[2], s.flat, t.p[0], t.p[1], t.p[2], t.flat))
       return;
     pairs.push_back({s.face, t.face, witness_point(s.p, t.p)});
   });

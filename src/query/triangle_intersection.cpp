@@ -186,13 +186,24 @@ bool is_collinear(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c)
 
 bool segment_intersects_triangle(const glm::dvec3& s0, const glm::dvec3& s1, const glm::dvec3& a,
                                  const glm::dvec3& b, const glm::dvec3& c) {
-  if (is_collinear(a, b, c)) return segment_meets_sides(s0, s1, a, b, c);
+  return segment_intersects_triangle(s0, s1, a, b, c, is_collinear(a, b, c));
+}
+
+bool segment_intersects_triangle(const glm::dvec3& s0, const glm::dvec3& s1, const glm::dvec3& a,
+                                 const glm::dvec3& b, const glm::dvec3& c, bool flat) {
+  if (flat) return segment_meets_sides(s0, s1, a, b, c);
   return proper_segment_meets_triangle(s0, s1, a, b, c);
 }
 
 bool triangles_intersect(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& p2,
                          const glm::dvec3& q0, const glm::dvec3& q1, const glm::dvec3& q2) {
-  const bool p_flat = is_collinear(p0, p1, p2), q_flat = is_collinear(q0, q1, q2);
+  return triangles_intersect(p0, p1, p2, is_collinear(p0, p1, p2), q0, q1, q2,
+                             is_collinear(q0, q1, q2));
+}
+
+bool triangles_intersect(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& p2,
+                         bool p_flat, const glm::dvec3& q0, const glm::dvec3& q1,
+                         const glm::dvec3& q2, bool q_flat) {
   if (!p_flat && !q_flat) return proper_triangles_meet(p0, p1, p2, q0, q1, q2);
   // A degenerate triangle is the union of its sides.
   if (p_flat)

@@ -29,4 +29,12 @@ bool segment_intersects_triangle(const glm::dvec3& s0, const glm::dvec3& s1, con
 // Whether triangle (a, b, c) has zero area exactly: its corners are collinear or coincide.
 bool is_collinear(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c);
 
+// The two tests above for callers that already know which triangles have zero area (the
+// mesh queries decide it once per face): `p_flat` / `flat` must equal is_collinear's answer.
+bool triangles_intersect(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& p2,
+                         bool p_flat, const glm::dvec3& q0, const glm::dvec3& q1,
+                         const glm::dvec3& q2, bool q_flat);
+bool segment_intersects_triangle(const glm::dvec3& s0, const glm::dvec3& s1, const glm::dvec3& a,
+                                 const glm::dvec3& b, const glm::dvec3& c, bool flat);
+
 }  // namespace dgp::query

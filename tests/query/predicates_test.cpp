@@ -88,3 +88,30 @@ TEST_CASE("orient3d: a flat grid is zero without the exact path", "[predicates]"
   CHECK(orient3d({0.1, 0.2, 0.3}, {1.7, -0.2, 0.9}, {0.4, 1.1, -0.6}, {2, 2, 2}) != 0);
   CHECK(exact_fallback_count() == before);
 }
+
+TEST_CASE("orient3d and orient2d: exact on coplanar points whose differences are exact",
+          "[predicates]") {
+  // Coordinates in [1, 2): every difference is exact (Sterbenz), the expansion path's case.
+  const std::uint64_t seed = GENERATE(4u, 5u);
+  std::mt19937_64 rng(seed);
+  INFO("seed " << seed);
+  int zeros = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const glm::dvec3 a{uniform(rng, 1, 2), uniform(rng, 1, 2), uniform(rng, 1, 2)};
+    const glm::dvec3 b{uniform(rng, 1, 2), uniform(rng, 1, 2), uniform(rng, 1, 2)};
+    const glm::dvec3 c{uniform(rng, 1, 2), uniform(rng, 1, 2), uniform(rng, 1, 2)};
+    const double s = uniform(rng, 0, 0.3), t = uniform(rng, 0, 0.3);
+    glm::dvec3 d = a + s * (b - a) + t * (c - a);
+    if (k % 2) d.y = std::nextafter(d.y, 0.0);
+    if (k % 5 == 0) d = k % 3 ? a : b;  // exactly coplanar (a repeated corner)
+    INFO("case " << k);
+    const int exact = rational_orient3d(a, b, c, d);
+    REQUIRE(orient3d(a, b, c, d) == exact);
+    REQUIRE(orient3d(c, a, b, d) == exact);
+    zeros += exact == 0;
+    const glm::dvec2 p{a.x, a.y}, q{b.x, b.y}, r{d.x, d.x + (d.y - d.x) * 0x1p-40};
+    REQUIRE(orient2d(p, q, r) == rational_orient2d(p, q, r));
+    REQUIRE(orient2d(p, q, p + 0.5 * (q - p)) == rational_orient2d(p, q, p + 0.5 * (q - p)));
+  }
+  CHECK(zeros >= 400);
+}
