@@ -82,14 +82,18 @@ class TriangleBvh {
   // Counts every crossing with t >= t_min (for inside/outside parity).
   CrossingCount count_crossings(const Ray& ray) const;
 
-  // Calls on(i, j) for every pair of triangles i != j (input indices, each unordered pair
-  // once) whose leaves' boxes overlap: a superset of the pairs whose own boxes overlap, for
-  // self-intersection (defined in bvh_pairs.h) [O(n log n) typical].
+  // Calls on(k, l) for every pair of triangles k != l (positions in leaf order, each
+  // unordered pair once) whose leaves' boxes overlap: a superset of the pairs whose own
+  // boxes overlap, for self-intersection (defined in bvh_pairs.h) [O(n log n) typical].
+  // Positions in leaf order keep a caller's per-triangle data, stored in that order,
+  // contiguous within a leaf.
   template <class OnPair>
   void for_each_leaf_pair(OnPair&& on) const;
-  // The same across two BVHs: i in this one, j in `other`.
+  // The same across two BVHs: k in this one, l in `other`.
   template <class OnPair>
   void for_each_leaf_pair(const TriangleBvh& other, OnPair&& on) const;
+  // The input index of the triangle at position k in leaf order [O(1)].
+  Index input_index(std::size_t k) const { return original_[k]; }
 
  private:
   struct Node {

@@ -27,7 +27,7 @@ void TriangleBvh::for_each_leaf_pair(OnPair&& on) const {
     if (i == j) {
       if (x.count > 0) {
         for (std::uint32_t k = x.index; k < x.index + x.count; ++k)
-          for (std::uint32_t l = k + 1; l < x.index + x.count; ++l) on(original_[k], original_[l]);
+          for (std::uint32_t l = k + 1; l < x.index + x.count; ++l) on(k, l);
       } else {
         stack.push_back({i + 1, i + 1});
         stack.push_back({x.index, x.index});
@@ -38,7 +38,7 @@ void TriangleBvh::for_each_leaf_pair(OnPair&& on) const {
     if (disjoint(x, y)) continue;
     if (x.count > 0 && y.count > 0) {
       for (std::uint32_t k = x.index; k < x.index + x.count; ++k)
-        for (std::uint32_t l = y.index; l < y.index + y.count; ++l) on(original_[k], original_[l]);
+        for (std::uint32_t l = y.index; l < y.index + y.count; ++l) on(k, l);
     } else if (y.count > 0 || (x.count == 0 && size(x) >= size(y))) {
       stack.push_back({i + 1, j});  // descend x (the larger one when both are inner)
       stack.push_back({x.index, j});
@@ -67,7 +67,7 @@ void TriangleBvh::for_each_leaf_pair(const TriangleBvh& other, OnPair&& on) cons
     if (x.count > 0 && y.count > 0) {
       for (std::uint32_t k = x.index; k < x.index + x.count; ++k)
         for (std::uint32_t l = y.index; l < y.index + y.count; ++l)
-          on(original_[k], other.original_[l]);
+          on(k, l);
     } else if (y.count > 0 || (x.count == 0 && size(x) >= size(y))) {
       stack.push_back({i + 1, j});
       stack.push_back({x.index, j});

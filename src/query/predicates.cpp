@@ -1,15 +1,13 @@
-// The filter computes the determinant as Shewchuk's orient3d/orient2d do and trusts its sign
-// when |det| exceeds 4e or 8e times the permanent (e = 2^-53): his first-stage bounds
-// (3 + 16e)e and (7 + 56e)e, rounded up so that the slack (at least 2^-953 when the permanent
-// is at least 2^-900) covers the absolute error of any product that underflows. A non-finite
-// result or a permanent below 2^-900 goes to the exact path. The exact path scales every coordinate to an integer by the
-// smallest exponent among them (the determinants are homogeneous, so the sign is kept) and
-// evaluates in GMP integers: no rounding and no gcd work. Before that, the common case of
-// exactly coplanar mesh faces (the filter cannot decide a zero) takes a cheaper exact path:
-// when every coordinate difference is itself exact and of moderate magnitude, the
-// determinant is a sum of products of three doubles, each split without error into four
-// doubles (fma), and summed without error into an expansion (Shewchuk's grow_expansion),
-// whose largest component has the determinant's sign. No allocation.
+// The stages after the filter (predicates.h), in order of cost:
+//   1. A zero permanent with no possible underflow proves a zero determinant (flat grids).
+//   2. When every coordinate difference is exact and of moderate magnitude (exactly
+//      coplanar mesh faces, the common case the filter cannot decide), the determinant is a
+//      sum of products of three doubles, each split without error into four doubles (fma)
+//      and summed without error into an expansion (Shewchuk's grow_expansion) whose largest
+//      component has the determinant's sign. No allocation.
+//   3. Otherwise GMP: every coordinate scaled to an integer by the smallest exponent among
+//      them (the determinants are homogeneous, so the sign is kept), then integer
+//      arithmetic: no rounding and no gcd work.
 #include "query/predicates.h"
 
 #include <algorithm>
@@ -24,20 +22,10 @@
 namespace dgp::query {
 namespace {
 
-constexpr double kEpsilon = 0x1p-53;
-constexpr double kOrient2dBound = 4.0 * kEpsilon;
-constexpr double kOrient3dBound = 8.0 * kEpsilon;
-// Below this the products may underflow and the relative bound no longer holds.
-constexpr double kSmallestTrusted = 0x1p-900;
 
 std::atomic<unsigned long long> exact_calls{0};
 
 int sign_of(double v) { return (v > 0) - (v < 0); }
-
-bool filter_decides(double det, double permanent, double bound) {
-  return permanent >= kSmallestTrusted && std::fabs(det) > bound * permanent &&
-         permanent < std::numeric_limits<double>::infinity() && std::isfinite(det);
-}
 
 // A zero permanent proves a zero determinant when no product can have underflowed: every
 // nonzero difference (exact or not, never rounded to zero) is at least `smallest`.
@@ -149,21 +137,13 @@ int exact_orient2d(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c
 
 }  // namespace
 
-int orient3d(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
-             const glm::dvec3& d) {
-  // Shewchuk's form det[a - d, b - d, c - d], which is minus ours.
+namespace predicates_detail {
+
+int orient3d_beyond_filter(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
+                           const glm::dvec3& d, double permanent) {
   const double adx = a.x - d.x, bdx = b.x - d.x, cdx = c.x - d.x;
   const double ady = a.y - d.y, bdy = b.y - d.y, cdy = c.y - d.y;
   const double adz = a.z - d.z, bdz = b.z - d.z, cdz = c.z - d.z;
-  const double bdxcdy = bdx * cdy, cdxbdy = cdx * bdy;
-  const double cdxady = cdx * ady, adxcdy = adx * cdy;
-  const double adxbdy = adx * bdy, bdxady = bdx * ady;
-  const double det =
-      adz * (bdxcdy - cdxbdy) + bdz * (cdxady - adxcdy) + cdz * (adxbdy - bdxady);
-  const double permanent = (std::fabs(bdxcdy) + std::fabs(cdxbdy)) * std::fabs(adz) +
-                           (std::fabs(cdxady) + std::fabs(adxcdy)) * std::fabs(bdz) +
-                           (std::fabs(adxbdy) + std::fabs(bdxady)) * std::fabs(cdz);
-  if (filter_decides(det, permanent, kOrient3dBound)) return -sign_of(det);
   const double differences[] = {adx, bdx, cdx, ady, bdy, cdy, adz, bdz, cdz};
   if (permanent == 0 && zero_is_exact(differences, 0x1p-340)) return 0;  // flat grids
   const double minuends[] = {a.x, b.x, c.x, a.y, b.y, c.y, a.z, b.z, c.z};
@@ -179,12 +159,8 @@ int orient3d(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
   return exact_orient3d(a, b, c, d);
 }
 
-int orient2d(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c) {
-  const double left = (a.x - c.x) * (b.y - c.y);
-  const double right = (a.y - c.y) * (b.x - c.x);
-  const double det = left - right;
-  const double permanent = std::fabs(left) + std::fabs(right);
-  if (filter_decides(det, permanent, kOrient2dBound)) return sign_of(det);
+int orient2d_beyond_filter(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c,
+                           double permanent) {
   const double differences[] = {a.x - c.x, b.y - c.y, a.y - c.y, b.x - c.x};
   if (permanent == 0 && zero_is_exact(differences, 0x1p-500)) return 0;
   const double minuends[] = {a.x, b.y, a.y, b.x};
@@ -198,6 +174,8 @@ int orient2d(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c) {
   }
   return exact_orient2d(a, b, c);
 }
+
+}  // namespace predicates_detail
 
 unsigned long long exact_fallback_count() { return exact_calls.load(std::memory_order_relaxed); }
 

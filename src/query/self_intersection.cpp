@@ -11,6 +11,7 @@
 #include <array>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include <glm/geometric.hpp>
 
@@ -32,38 +33,63 @@ struct MeshTriangle {
   bool flat = false;  // zero area (is_collinear)
 };
 
-// The fan triangles of every face, in mesh_triangles' order (so the BVH's indices match).
-std::vector<MeshTriangle> fan_triangles(const Mesh& mesh, const char* caller) {
+// The fan triangles of every face, in mesh_triangles' order, with their corners' vertices.
+struct FanTriangles {
+  std::vector<Triangle> triangles;
+  std::vector<std::array<Index, 3>> corners;
+};
+
+FanTriangles fan_triangles(const Mesh& mesh, const char* caller) {
   for (Vertex v : mesh.vertices()) {
     const glm::dvec3 p = v.position();
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
       throw InvalidInput(std::string(caller) + ": vertex " + std::to_string(v.index()) +
                          " has a non-finite position");
   }
-  std::vector<MeshTriangle> triangles;
-  triangles.reserve(mesh.n_faces());
+  FanTriangles fan;
+  fan.triangles.reserve(mesh.n_faces());
+  fan.corners.reserve(mesh.n_faces());
   for (Face f : mesh.faces()) {
     const Halfedge first = f.halfedge();
     const Vertex apex = first.vertex();
     for (Halfedge h = first.next(); h.next() != first; h = h.next()) {
-      MeshTriangle t;
-      t.p = {apex.position(), h.vertex().position(), h.tip().position()};
-      t.v = {apex.index(), h.vertex().index(), h.tip().index()};
-      t.lo = glm::min(glm::min(t.p[0], t.p[1]), t.p[2]);
-      t.hi = glm::max(glm::max(t.p[0], t.p[1]), t.p[2]);
-      t.face = f.index();
-      t.flat = is_collinear(t.p[0], t.p[1], t.p[2]);
-      triangles.push_back(t);
+      fan.triangles.push_back(
+          {apex.position(), h.vertex().position(), h.tip().position(), f.index()});
+      fan.corners.push_back({apex.index(), h.vertex().index(), h.tip().index()});
     }
   }
-  return triangles;
+  return fan;
 }
 
-std::vector<Triangle> bvh_input(const std::vector<MeshTriangle>& triangles) {
-  std::vector<Triangle> out;
-  out.reserve(triangles.size());
-  for (const MeshTriangle& t : triangles) out.push_back({t.p[0], t.p[1], t.p[2], t.face});
-  return out;
+MeshTriangle mesh_triangle(const Triangle& t, const std::array<Index, 3>& corners) {
+  MeshTriangle m;
+  m.p = {t.a, t.b, t.c};
+  m.v = corners;
+  m.lo = glm::min(glm::min(t.a, t.b), t.c);
+  m.hi = glm::max(glm::max(t.a, t.b), t.c);
+  m.face = t.face;
+  m.flat = is_collinear(t.a, t.b, t.c);
+  return m;
+}
+
+// The triangles in the BVH's leaf order, so that a leaf's are contiguous in memory.
+std::vector<MeshTriangle> in_leaf_order(const TriangleBvh& bvh,
+                                        const std::vector<std::array<Index, 3>>& corners) {
+  std::vector<MeshTriangle> ordered;
+  ordered.reserve(bvh.size());
+  for (std::size_t k = 0; k < bvh.size(); ++k) {
+    const Index i = bvh.input_index(k);
+    ordered.push_back(mesh_triangle(bvh.triangle(i), corners[i]));
+  }
+  return ordered;
+}
+
+std::vector<MeshTriangle> in_input_order(const FanTriangles& fan) {
+  std::vector<MeshTriangle> triangles;
+  triangles.reserve(fan.triangles.size());
+  for (std::size_t i = 0; i < fan.triangles.size(); ++i)
+    triangles.push_back(mesh_triangle(fan.triangles[i], fan.corners[i]));
+  return triangles;
 }
 
 bool boxes_overlap(const MeshTriangle& s, const MeshTriangle& t) {
@@ -212,18 +238,19 @@ void test_self_pair(const std::vector<MeshTriangle>& triangles, Index i, Index j
 }  // namespace
 
 std::vector<FacePair> self_intersections(const Mesh& mesh) {
-  const std::vector<MeshTriangle> triangles = fan_triangles(mesh, "self_intersections");
+  FanTriangles fan = fan_triangles(mesh, "self_intersections");
   std::vector<FacePair> pairs;
-  if (triangles.empty()) return pairs;
-  const TriangleBvh bvh(bvh_input(triangles));
-  bvh.for_each_leaf_pair([&](Index i, Index j) { test_self_pair(triangles, i, j, pairs); });
+  if (fan.triangles.empty()) return pairs;
+  const TriangleBvh bvh(std::move(fan.triangles));
+  const std::vector<MeshTriangle> ordered = in_leaf_order(bvh, fan.corners);
+  bvh.for_each_leaf_pair([&](Index k, Index l) { test_self_pair(ordered, k, l, pairs); });
   sort_pairs(pairs);
   return pairs;
 }
 
 std::vector<FacePair> self_intersections_brute_force(const Mesh& mesh) {
   const std::vector<MeshTriangle> triangles =
-      fan_triangles(mesh, "self_intersections_brute_force");
+      in_input_order(fan_triangles(mesh, "self_intersections_brute_force"));
   std::vector<FacePair> pairs;
   for (Index i = 0; i < triangles.size(); ++i)
     for (Index j = i + 1; j < triangles.size(); ++j) test_self_pair(triangles, i, j, pairs);
@@ -232,15 +259,17 @@ std::vector<FacePair> self_intersections_brute_force(const Mesh& mesh) {
 }
 
 std::vector<FacePair> intersections(const Mesh& a, const Mesh& b) {
-  const std::vector<MeshTriangle> ta = fan_triangles(a, "intersections");
-  const std::vector<MeshTriangle> tb = fan_triangles(b, "intersections");
+  FanTriangles fan_a = fan_triangles(a, "intersections");
+  FanTriangles fan_b = fan_triangles(b, "intersections");
   std::vector<FacePair> pairs;
-  if (ta.empty() || tb.empty()) return pairs;
-  const TriangleBvh bvh_a(bvh_input(ta));
-  const TriangleBvh bvh_b(bvh_input(tb));
-  bvh_a.for_each_leaf_pair(bvh_b, [&](Index i, Index j) {
-    const MeshTriangle& s = ta[i];
-    const MeshTriangle& t = tb[j];
+  if (fan_a.triangles.empty() || fan_b.triangles.empty()) return pairs;
+  const TriangleBvh bvh_a(std::move(fan_a.triangles));
+  const TriangleBvh bvh_b(std::move(fan_b.triangles));
+  const std::vector<MeshTriangle> oa = in_leaf_order(bvh_a, fan_a.corners);
+  const std::vector<MeshTriangle> ob = in_leaf_order(bvh_b, fan_b.corners);
+  bvh_a.for_each_leaf_pair(bvh_b, [&](Index k, Index l) {
+    const MeshTriangle& s = oa[k];
+    const MeshTriangle& t = ob[l];
     if (!boxes_overlap(s, t) ||
         !triangles_intersect(s.p[0], s.p[1], s.p[2], s.flat, t.p[0], t.p[1], t.p[2], t.flat))
       return;
