@@ -6,6 +6,10 @@
 // meeting only along their shared edge or at their shared vertex do not count.
 //   - Non-triangle faces are fanned from their halfedge's origin (as mesh_triangles); two
 //     triangles of the same face are never compared, and a pair of faces is reported once.
+//     This is exact for convex faces; a non-convex face is judged by its fan triangles.
+//   - Zero-area triangles next to a shared vertex are the segments from it to their other
+//     corners, and two zero-area triangles on a shared edge intersect when both pass the
+//     same end of it (CGAL instead reports each zero-area face f as the pair (f, f) only).
 //   - Bad input: a mesh without faces has no pairs; a non-finite position throws
 //     InvalidInput (no answer would be meaningful); a zero-area face is the union of its
 //     sides, so it intersects what those segments touch.

@@ -156,7 +156,7 @@ TEST_CASE("self_intersections: neighbours folded flat count, hinged ones do not"
 
 TEST_CASE("intersections: two meshes", "[self_intersection]") {
   const Mesh a = icosphere(2);
-  Mesh far = icosphere(2), touching = icosphere(1), overlapping = icosphere(2);
+  Mesh far = icosphere(2), overlapping = icosphere(2);
   for (Vertex v : far.vertices()) v.set_position(v.position() + glm::dvec3(3, 0, 0));
   for (Vertex v : overlapping.vertices()) v.set_position(v.position() + glm::dvec3(1, 0, 0));
   CHECK(intersections(a, far).empty());
@@ -172,7 +172,6 @@ TEST_CASE("intersections: two meshes", "[self_intersection]") {
     expected += near.size();
   }
   CHECK(intersections(a, a).size() == expected);
-  (void)touching;
 }
 
 TEST_CASE("self_intersections: bad input", "[self_intersection][bad_input]") {
