@@ -92,8 +92,9 @@ class TriangleBvh {
   // The same across two BVHs: k in this one, l in `other`.
   template <class OnPair>
   void for_each_leaf_pair(const TriangleBvh& other, OnPair&& on) const;
-  // The input index of the triangle at position k in leaf order [O(1)].
+  // The input index of the triangle at position k in leaf order, and that triangle [O(1)].
   Index input_index(std::size_t k) const { return original_[k]; }
+  const Triangle& leaf_triangle(std::size_t k) const { return triangles_[k]; }
 
  private:
   struct Node {

@@ -25,10 +25,10 @@
 namespace dgp::query {
 namespace {
 
+// One triangle as the pair tests read it.
 struct MeshTriangle {
   std::array<glm::dvec3, 3> p;
   std::array<Index, 3> v{kNoIndex, kNoIndex, kNoIndex};
-  glm::dvec3 lo{0.0}, hi{0.0};
   Index face = kNoIndex;
   bool flat = false;  // zero area (is_collinear)
 };
@@ -61,38 +61,39 @@ FanTriangles fan_triangles(const Mesh& mesh, const char* caller) {
   return fan;
 }
 
-MeshTriangle mesh_triangle(const Triangle& t, const std::array<Index, 3>& corners) {
+// What a triangle adds to its positions (held by the BVH or the fan list): its corners'
+// vertices, its box and whether it has zero area.
+struct TriangleTag {
+  std::array<Index, 3> v{kNoIndex, kNoIndex, kNoIndex};
+  bool flat = false;
+  glm::dvec3 lo{0.0}, hi{0.0};
+};
+
+TriangleTag tag_of(const Triangle& t, const std::array<Index, 3>& corners) {
+  return {corners, is_collinear(t.a, t.b, t.c), glm::min(glm::min(t.a, t.b), t.c),
+          glm::max(glm::max(t.a, t.b), t.c)};
+}
+
+MeshTriangle mesh_triangle(const Triangle& t, const TriangleTag& tag) {
   MeshTriangle m;
   m.p = {t.a, t.b, t.c};
-  m.v = corners;
-  m.lo = glm::min(glm::min(t.a, t.b), t.c);
-  m.hi = glm::max(glm::max(t.a, t.b), t.c);
+  m.v = tag.v;
   m.face = t.face;
-  m.flat = is_collinear(t.a, t.b, t.c);
+  m.flat = tag.flat;
   return m;
 }
 
-// The triangles in the BVH's leaf order, so that a leaf's are contiguous in memory.
-std::vector<MeshTriangle> in_leaf_order(const TriangleBvh& bvh,
-                                        const std::vector<std::array<Index, 3>>& corners) {
-  std::vector<MeshTriangle> ordered;
-  ordered.reserve(bvh.size());
-  for (std::size_t k = 0; k < bvh.size(); ++k) {
-    const Index i = bvh.input_index(k);
-    ordered.push_back(mesh_triangle(bvh.triangle(i), corners[i]));
-  }
-  return ordered;
+// The tags in the BVH's leaf order, so that a leaf's are contiguous in memory.
+std::vector<TriangleTag> tags_in_leaf_order(const TriangleBvh& bvh,
+                                            const std::vector<std::array<Index, 3>>& corners) {
+  std::vector<TriangleTag> tags;
+  tags.reserve(bvh.size());
+  for (std::size_t k = 0; k < bvh.size(); ++k)
+    tags.push_back(tag_of(bvh.leaf_triangle(k), corners[bvh.input_index(k)]));
+  return tags;
 }
 
-std::vector<MeshTriangle> in_input_order(const FanTriangles& fan) {
-  std::vector<MeshTriangle> triangles;
-  triangles.reserve(fan.triangles.size());
-  for (std::size_t i = 0; i < fan.triangles.size(); ++i)
-    triangles.push_back(mesh_triangle(fan.triangles[i], fan.corners[i]));
-  return triangles;
-}
-
-bool boxes_overlap(const MeshTriangle& s, const MeshTriangle& t) {
+bool boxes_overlap(const TriangleTag& s, const TriangleTag& t) {
   return !(s.hi.x < t.lo.x || t.hi.x < s.lo.x || s.hi.y < t.lo.y || t.hi.y < s.lo.y ||
            s.hi.z < t.lo.z || t.hi.z < s.lo.z);
 }
@@ -224,14 +225,12 @@ void sort_pairs(std::vector<FacePair>& pairs) {
               pairs.end());
 }
 
-// Adds the pair of triangles i and j of `triangles` when their faces differ and meet.
-void test_self_pair(const std::vector<MeshTriangle>& triangles, Index i, Index j,
-                    std::vector<FacePair>& pairs) {
-  const MeshTriangle& s = triangles[i];
-  const MeshTriangle& t = triangles[j];
-  if (s.face == t.face || !boxes_overlap(s, t)) return;
+// Adds the pair of triangles s and t when their faces differ and meet beyond what they share.
+void test_self_pair(const Triangle& s, const TriangleTag& s_tag, const Triangle& t,
+                    const TriangleTag& t_tag, std::vector<FacePair>& pairs) {
+  if (s.face == t.face || !boxes_overlap(s_tag, t_tag)) return;
   glm::dvec3 point{0.0};
-  if (!faces_meet(s, t, point)) return;
+  if (!faces_meet(mesh_triangle(s, s_tag), mesh_triangle(t, t_tag), point)) return;
   pairs.push_back({std::min(s.face, t.face), std::max(s.face, t.face), point});
 }
 
@@ -242,18 +241,23 @@ std::vector<FacePair> self_intersections(const Mesh& mesh) {
   std::vector<FacePair> pairs;
   if (fan.triangles.empty()) return pairs;
   const TriangleBvh bvh(std::move(fan.triangles));
-  const std::vector<MeshTriangle> ordered = in_leaf_order(bvh, fan.corners);
-  bvh.for_each_leaf_pair([&](Index k, Index l) { test_self_pair(ordered, k, l, pairs); });
+  const std::vector<TriangleTag> tags = tags_in_leaf_order(bvh, fan.corners);
+  bvh.for_each_leaf_pair([&](Index k, Index l) {
+    test_self_pair(bvh.leaf_triangle(k), tags[k], bvh.leaf_triangle(l), tags[l], pairs);
+  });
   sort_pairs(pairs);
   return pairs;
 }
 
 std::vector<FacePair> self_intersections_brute_force(const Mesh& mesh) {
-  const std::vector<MeshTriangle> triangles =
-      in_input_order(fan_triangles(mesh, "self_intersections_brute_force"));
+  const FanTriangles fan = fan_triangles(mesh, "self_intersections_brute_force");
+  std::vector<TriangleTag> tags;
+  for (std::size_t i = 0; i < fan.triangles.size(); ++i)
+    tags.push_back(tag_of(fan.triangles[i], fan.corners[i]));
   std::vector<FacePair> pairs;
-  for (Index i = 0; i < triangles.size(); ++i)
-    for (Index j = i + 1; j < triangles.size(); ++j) test_self_pair(triangles, i, j, pairs);
+  for (std::size_t i = 0; i < tags.size(); ++i)
+    for (std::size_t j = i + 1; j < tags.size(); ++j)
+      test_self_pair(fan.triangles[i], tags[i], fan.triangles[j], tags[j], pairs);
   sort_pairs(pairs);
   return pairs;
 }
@@ -265,13 +269,13 @@ std::vector<FacePair> intersections(const Mesh& a, const Mesh& b) {
   if (fan_a.triangles.empty() || fan_b.triangles.empty()) return pairs;
   const TriangleBvh bvh_a(std::move(fan_a.triangles));
   const TriangleBvh bvh_b(std::move(fan_b.triangles));
-  const std::vector<MeshTriangle> oa = in_leaf_order(bvh_a, fan_a.corners);
-  const std::vector<MeshTriangle> ob = in_leaf_order(bvh_b, fan_b.corners);
+  const std::vector<TriangleTag> tags_a = tags_in_leaf_order(bvh_a, fan_a.corners);
+  const std::vector<TriangleTag> tags_b = tags_in_leaf_order(bvh_b, fan_b.corners);
   bvh_a.for_each_leaf_pair(bvh_b, [&](Index k, Index l) {
-    const MeshTriangle& s = oa[k];
-    const MeshTriangle& t = ob[l];
-    if (!boxes_overlap(s, t) ||
-        !triangles_intersect(s.p[0], s.p[1], s.p[2], s.flat, t.p[0], t.p[1], t.p[2], t.flat))
+    if (!boxes_overlap(tags_a[k], tags_b[l])) return;
+    const MeshTriangle s = mesh_triangle(bvh_a.leaf_triangle(k), tags_a[k]);
+    const MeshTriangle t = mesh_triangle(bvh_b.leaf_triangle(l), tags_b[l]);
+    if (!triangles_intersect(s.p[0], s.p[1], s.p[2], s.flat, t.p[0], t.p[1], t.p[2], t.flat))
       return;
     pairs.push_back({s.face, t.face, witness_point(s.p, t.p)});
   });
