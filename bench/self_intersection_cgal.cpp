@@ -13,7 +13,6 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Surface_mesh.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -94,8 +93,7 @@ bool compare_one(const std::string& name, const dgp::Mesh& mesh, int runs) {
     cgal.times.push_back(seconds_since(start));
     cgal.pairs.clear();
     for (const auto& [f, g] : theirs)
-      if (f != g)
-        cgal.pairs.emplace_back(std::min<dgp::Index>(f, g), std::max<dgp::Index>(f, g));
+      if (f != g) cgal.pairs.emplace_back(std::min<dgp::Index>(f, g), std::max<dgp::Index>(f, g));
     std::sort(cgal.pairs.begin(), cgal.pairs.end());
   }
   const bool same = ours.pairs == cgal.pairs;
@@ -115,19 +113,23 @@ int main(int argc, char** argv) {
   std::vector<std::string> files;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
-    if (arg == "--runs" && i + 1 < argc) runs = std::atoi(argv[++i]);
-    else if (arg == "--levels" && i + 1 < argc) levels = std::atoi(argv[++i]);
-    else files.push_back(arg);
+    if (arg == "--runs" && i + 1 < argc)
+      runs = std::atoi(argv[++i]);
+    else if (arg == "--levels" && i + 1 < argc)
+      levels = std::atoi(argv[++i]);
+    else
+      files.push_back(arg);
   }
   if (runs < 1 || levels < 0 || levels > 8) {
-    std::fprintf(stderr, "usage: dgp_bench_self_intersection [--runs N] [--levels 0..8] [FILE...]\n");
+    std::fprintf(stderr,
+                 "usage: dgp_bench_self_intersection [--runs N] [--levels 0..8] [FILE...]\n");
     return 2;
   }
   std::printf("median of %d alternating runs each; times in ms\n", runs);
   std::printf("%-22s %9s %6s %9s %9s %5s %10s %10s %6s %9s\n", "mesh", "faces", "degen", "ours",
               "CGAL", "same", "ours ms", "CGAL ms", "ratio", "exact");
-  bool all_same = compare_one("icosphere(" + std::to_string(levels) + ")",
-                              dgp::icosphere(levels), runs);
+  bool all_same =
+      compare_one("icosphere(" + std::to_string(levels) + ")", dgp::icosphere(levels), runs);
   for (const std::string& file : files) {
     const std::string stem = file.substr(file.find_last_of('/') + 1);
     all_same = compare_one(stem, dgp::read_mesh(file).mesh, runs) && all_same;

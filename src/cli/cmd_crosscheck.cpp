@@ -101,8 +101,8 @@ int check_scheme(const std::string& file, const Mesh& mesh, SubdivisionScheme sc
             << " edges, " << r.faces << " faces; " << r.compared << " positions compared, max "
             << r.max_deviation << " of the diagonal";
   if (!is_loop) std::cout << "; " << r.excluded << " excluded by the " << kCatmullClarkBoundaryRule;
-  std::cout << "; self-intersecting face pairs: input " << r.self_intersections_before
-            << ", ours " << r.self_intersections_after << ")\n";
+  std::cout << "; self-intersecting face pairs: input " << r.self_intersections_before << ", ours "
+            << r.self_intersections_after << ")\n";
   if (!r.passed) std::cout << file << ": first disagreement: " << r.first_disagreement << '\n';
   return r.passed ? kSuccess : kInvalid;
 }

@@ -5,12 +5,11 @@
 // any pair makes the exit status 1; --json prints that answer as one JSON object.
 
 #include <cstddef>
+#include <cstdio>
 #include <iostream>
 #include <limits>
 #include <memory>
 #include <string>
-
-#include <cstdio>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -97,7 +96,6 @@ int run_validate_json(const ValidateArgs& args) {
   std::cout << out.dump(2) << '\n';
   return pairs.empty() ? kSuccess : kInvalid;
 }
-
 
 int report_build_problems(const std::string& file, const LoadResult& loaded) {
   for (const BuildProblem& problem : loaded.problems) {

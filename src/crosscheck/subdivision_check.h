@@ -56,10 +56,11 @@ struct SubdivisionCheckReport {
   std::size_t compared = 0;                        // vertex positions compared, over all levels
   std::size_t excluded = 0;        // positions not compared because of an excluded rule
   double max_deviation = 0;        // largest distance compared, relative to the diagonal
+  std::string first_disagreement;  // empty when passed
+
   // Self-intersecting face pairs (query::self_intersections) of the input and of ours after
   // the last level: an input without any that gains some fails the check.
   std::size_t self_intersections_before = 0, self_intersections_after = 0;
-  std::string first_disagreement;  // empty when passed
 };
 
 // The name of the rule `exclude_boundary_rule` leaves out, for reports.

@@ -17,7 +17,9 @@ void TriangleBvh::for_each_leaf_pair(OnPair&& on) const {
     return x.hi.x < y.lo.x || y.hi.x < x.lo.x || x.hi.y < y.lo.y || y.hi.y < x.lo.y ||
            x.hi.z < y.lo.z || y.hi.z < x.lo.z;
   };
-  auto size = [](const Node& n) { return (n.hi.x - n.lo.x) + (n.hi.y - n.lo.y) + (n.hi.z - n.lo.z); };
+  auto size = [](const Node& n) {
+    return (n.hi.x - n.lo.x) + (n.hi.y - n.lo.y) + (n.hi.z - n.lo.z);
+  };
   std::vector<std::pair<std::uint32_t, std::uint32_t>> stack{{0, 0}};
   while (!stack.empty()) {
     const auto [i, j] = stack.back();
@@ -56,7 +58,9 @@ void TriangleBvh::for_each_leaf_pair(const TriangleBvh& other, OnPair&& on) cons
     return x.hi.x < y.lo.x || y.hi.x < x.lo.x || x.hi.y < y.lo.y || y.hi.y < x.lo.y ||
            x.hi.z < y.lo.z || y.hi.z < x.lo.z;
   };
-  auto size = [](const Node& n) { return (n.hi.x - n.lo.x) + (n.hi.y - n.lo.y) + (n.hi.z - n.lo.z); };
+  auto size = [](const Node& n) {
+    return (n.hi.x - n.lo.x) + (n.hi.y - n.lo.y) + (n.hi.z - n.lo.z);
+  };
   std::vector<std::pair<std::uint32_t, std::uint32_t>> stack{{0, 0}};
   while (!stack.empty()) {
     const auto [i, j] = stack.back();
@@ -66,8 +70,7 @@ void TriangleBvh::for_each_leaf_pair(const TriangleBvh& other, OnPair&& on) cons
     if (disjoint(x, y)) continue;
     if (x.count > 0 && y.count > 0) {
       for (std::uint32_t k = x.index; k < x.index + x.count; ++k)
-        for (std::uint32_t l = y.index; l < y.index + y.count; ++l)
-          on(k, l);
+        for (std::uint32_t l = y.index; l < y.index + y.count; ++l) on(k, l);
     } else if (y.count > 0 || (x.count == 0 && size(x) >= size(y))) {
       stack.push_back({i + 1, j});
       stack.push_back({x.index, j});

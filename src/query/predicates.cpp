@@ -14,14 +14,12 @@
 #include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <gmpxx.h>
 #include <iterator>
 #include <limits>
 
-#include <gmpxx.h>
-
 namespace dgp::query {
 namespace {
-
 
 std::atomic<unsigned long long> exact_calls{0};
 
@@ -131,7 +129,8 @@ int exact_orient2d(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c
   exact_calls.fetch_add(1, std::memory_order_relaxed);
   const double all[] = {a.x, a.y, b.x, b.y, c.x, c.y};
   const ScaledIntegers z(all);
-  const mpz_class det = (z(b.x) - z(a.x)) * (z(c.y) - z(a.y)) - (z(b.y) - z(a.y)) * (z(c.x) - z(a.x));
+  const mpz_class det =
+      (z(b.x) - z(a.x)) * (z(c.y) - z(a.y)) - (z(b.y) - z(a.y)) * (z(c.x) - z(a.x));
   return sgn(det);
 }
 

@@ -104,8 +104,9 @@ bool folded_flat(const glm::dvec3& e0, const glm::dvec3& e1, const glm::dvec3& t
   if (orient3d(e0, e1, t, s) != 0) return false;
   for (int axis = 0; axis < 3; ++axis) {  // a projection that keeps (e0, e1, t) proper
     auto drop = [axis](const glm::dvec3& p) {
-      return axis == 0 ? glm::dvec2(p.y, p.z) : axis == 1 ? glm::dvec2(p.z, p.x)
-                                                          : glm::dvec2(p.x, p.y);
+      return axis == 0   ? glm::dvec2(p.y, p.z)
+             : axis == 1 ? glm::dvec2(p.z, p.x)
+                         : glm::dvec2(p.x, p.y);
     };
     const int side_t = orient2d(drop(e0), drop(e1), drop(t));
     if (side_t != 0) return side_t == orient2d(drop(e0), drop(e1), drop(s));
@@ -176,8 +177,10 @@ bool faces_meet(const MeshTriangle& s, const MeshTriangle& t, glm::dvec3& point)
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
       if (s.v[i] == t.v[j]) {
-        if (shared++ == 0) si = i, ti = j;
-        else sj = i, tj = j;
+        if (shared++ == 0)
+          si = i, ti = j;
+        else
+          sj = i, tj = j;
       }
   if (shared == 0) {
     if (!triangles_intersect(s.p[0], s.p[1], s.p[2], s.flat, t.p[0], t.p[1], t.p[2], t.flat))
@@ -204,8 +207,8 @@ bool faces_meet(const MeshTriangle& s, const MeshTriangle& t, glm::dvec3& point)
     const bool past_e1 = beyond(e0, e1, third_s) && beyond(e0, e1, third_t);
     const bool past_e0 = beyond(e1, e0, third_s) && beyond(e1, e0, third_t);
     if (!past_e1 && !past_e0) return false;
-    point = past_e1 ? 0.5 * (e1 + closer_to(e1, third_s, third_t)) :
-                      0.5 * (e0 + closer_to(e0, third_s, third_t));
+    point = past_e1 ? 0.5 * (e1 + closer_to(e1, third_s, third_t))
+                    : 0.5 * (e0 + closer_to(e0, third_s, third_t));
     return true;
   }
   if (!folded_flat(e0, e1, third_s, third_t)) return false;
@@ -218,11 +221,10 @@ void sort_pairs(std::vector<FacePair>& pairs) {
     return x.a != y.a ? x.a < y.a : x.b < y.b;
   });
   // Faces of several fan triangles may meet more than once: keep the first point.
-  pairs.erase(std::unique(pairs.begin(), pairs.end(),
-                          [](const FacePair& x, const FacePair& y) {
-                            return x.a == y.a && x.b == y.b;
-                          }),
-              pairs.end());
+  pairs.erase(
+      std::unique(pairs.begin(), pairs.end(),
+                  [](const FacePair& x, const FacePair& y) { return x.a == y.a && x.b == y.b; }),
+      pairs.end());
 }
 
 // Adds the pair of triangles s and t when their faces differ and meet beyond what they share.

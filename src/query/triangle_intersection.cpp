@@ -40,8 +40,7 @@ bool segments_meet_2d(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2
 bool point_in_triangle_2d(const glm::dvec2& p, const glm::dvec2& a, const glm::dvec2& b,
                           const glm::dvec2& c) {
   const int s = orient2d(a, b, c);
-  return orient2d(a, b, p) * s >= 0 && orient2d(b, c, p) * s >= 0 &&
-         orient2d(c, a, p) * s >= 0;
+  return orient2d(a, b, p) * s >= 0 && orient2d(b, c, p) * s >= 0 && orient2d(c, a, p) * s >= 0;
 }
 
 // Closed 3D segments share a point: coplanar, and their projections meet on all three
@@ -79,9 +78,8 @@ bool coplanar_segment_meets_triangle(const glm::dvec3& s0, const glm::dvec3& s1,
          segments_meet_2d(p, q, b2, c2) || segments_meet_2d(p, q, c2, a2);
 }
 
-bool proper_segment_meets_triangle(const glm::dvec3& s0, const glm::dvec3& s1,
-                                   const glm::dvec3& a, const glm::dvec3& b,
-                                   const glm::dvec3& c) {
+bool proper_segment_meets_triangle(const glm::dvec3& s0, const glm::dvec3& s1, const glm::dvec3& a,
+                                   const glm::dvec3& b, const glm::dvec3& c) {
   const int side0 = orient3d(a, b, c, s0), side1 = orient3d(a, b, c, s1);
   if (side0 * side1 > 0) return false;
   if (side0 == 0 && side1 == 0) return coplanar_segment_meets_triangle(s0, s1, a, b, c);
@@ -112,8 +110,8 @@ bool intervals_overlap(const glm::dvec3& p1, const glm::dvec3& q1, const glm::dv
 // Triangle 2 permuted so that p2 is alone on its side of triangle 1's plane (dp2, dq2, dr2:
 // the sides of p2, q2, r2), then the interval test.
 bool tri_tri_3d(const glm::dvec3& p1, const glm::dvec3& q1, const glm::dvec3& r1,
-                const glm::dvec3& p2, const glm::dvec3& q2, const glm::dvec3& r2, int dp2,
-                int dq2, int dr2) {
+                const glm::dvec3& p2, const glm::dvec3& q2, const glm::dvec3& r2, int dp2, int dq2,
+                int dr2) {
   if (dp2 > 0) {
     if (dq2 > 0) return intervals_overlap(p1, r1, q1, r2, p2, q2);
     if (dr2 > 0) return intervals_overlap(p1, r1, q1, q2, r2, p2);
@@ -172,8 +170,7 @@ bool proper_triangles_meet(const glm::dvec3& p1, const glm::dvec3& q1, const glm
 // Segment s vs the union of the sides of degenerate triangle (a, b, c).
 bool segment_meets_sides(const glm::dvec3& s0, const glm::dvec3& s1, const glm::dvec3& a,
                          const glm::dvec3& b, const glm::dvec3& c) {
-  return segments_meet(s0, s1, a, b) || segments_meet(s0, s1, b, c) ||
-         segments_meet(s0, s1, c, a);
+  return segments_meet(s0, s1, a, b) || segments_meet(s0, s1, b, c) || segments_meet(s0, s1, c, a);
 }
 
 }  // namespace

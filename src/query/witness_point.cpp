@@ -40,8 +40,10 @@ void offer_segment_pair(const glm::dvec3& p0, const glm::dvec3& p1, const glm::d
       const double b = glm::dot(d1, d2), denom = a * e - b * b;
       s = denom > 0 ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
       t = (b * s + f) / e;
-      if (t < 0) t = 0, s = std::clamp(-c / a, 0.0, 1.0);
-      else if (t > 1) t = 1, s = std::clamp((b - c) / a, 0.0, 1.0);
+      if (t < 0)
+        t = 0, s = std::clamp(-c / a, 0.0, 1.0);
+      else if (t > 1)
+        t = 1, s = std::clamp((b - c) / a, 0.0, 1.0);
     }
   }
   if (!std::isfinite(s) || !std::isfinite(t)) s = t = 0;
@@ -88,7 +90,9 @@ glm::dvec3 folded_witness_point(const glm::dvec3& e0, const glm::dvec3& e1, cons
   const glm::dvec3 n = glm::cross(e1 - e0, a - e0);
   double stop = 1;
   for (const glm::dvec3& corner : {e0, e1}) {
-    auto side = [&](const glm::dvec3& x) { return glm::dot(glm::cross(b - corner, x - corner), n); };
+    auto side = [&](const glm::dvec3& x) {
+      return glm::dot(glm::cross(b - corner, x - corner), n);
+    };
     const double at_m = side(m), at_a = side(a);
     if ((at_m < 0) != (at_a < 0) && at_m != at_a) stop = std::min(stop, at_m / (at_m - at_a));
   }

@@ -2,14 +2,13 @@
 // exact evaluation in GMP rationals on inputs that defeat plain doubles (near-collinear and
 // near-coplanar points, huge and tiny magnitudes), and the filter decides generic inputs
 // without the exact path.
+#include "query/predicates.h"
+
 #include <cmath>
+#include <gmpxx.h>
 #include <random>
 
-#include <gmpxx.h>
-
 #include <catch2/catch.hpp>
-
-#include "query/predicates.h"
 
 using namespace dgp::query;
 

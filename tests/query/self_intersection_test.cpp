@@ -3,6 +3,8 @@
 // primitives have none; a vertex pushed through the surface reports exactly the faces around
 // it and around the point it went through; every reported point lies on both faces; and the
 // bad input (no faces, non-finite positions, zero-area faces) has its documented answer.
+#include "query/self_intersection.h"
+
 #include <cmath>
 #include <random>
 #include <set>
@@ -14,7 +16,6 @@
 #include "../fixtures.h"
 #include "mesh/errors.h"
 #include "query/closest_point.h"
-#include "query/self_intersection.h"
 
 using namespace dgp;
 using namespace dgp::query;
@@ -28,10 +29,10 @@ double distance_to_face(const Mesh& mesh, Index f, const glm::dvec3& p) {
   const Halfedge first = face.halfedge();
   double best = INFINITY;
   for (Halfedge h = first.next(); h.next() != first; h = h.next())
-    best = std::fmin(best, std::sqrt(closest_point_on_triangle(p, first.vertex().position(),
-                                                               h.vertex().position(),
-                                                               h.tip().position())
-                                         .distance_squared));
+    best = std::fmin(best,
+                     std::sqrt(closest_point_on_triangle(p, first.vertex().position(),
+                                                         h.vertex().position(), h.tip().position())
+                                   .distance_squared));
   return best;
 }
 
@@ -55,7 +56,8 @@ bool same_pairs(const std::vector<FacePair>& x, const std::vector<FacePair>& y) 
 Mesh crumpled(Mesh mesh, double amount, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-amount, amount);
-  for (Vertex v : mesh.vertices()) v.set_position(v.position() + glm::dvec3(u(rng), u(rng), u(rng)));
+  for (Vertex v : mesh.vertices())
+    v.set_position(v.position() + glm::dvec3(u(rng), u(rng), u(rng)));
   return mesh;
 }
 
@@ -72,16 +74,16 @@ TEST_CASE("self_intersections: closed primitives have none", "[self_intersection
     INFO(m.name);
     CHECK(self_intersections(m.mesh).empty());
   }
-  CHECK(self_intersections(cube()).empty());            // quads, coplanar fan triangles
-  CHECK(self_intersections(torus(64, 32)).empty());     // quads
-  CHECK(self_intersections(grid(20, 20)).empty());      // flat: coplanar neighbours everywhere
+  CHECK(self_intersections(cube()).empty());         // quads, coplanar fan triangles
+  CHECK(self_intersections(torus(64, 32)).empty());  // quads
+  CHECK(self_intersections(grid(20, 20)).empty());   // flat: coplanar neighbours everywhere
   CHECK(self_intersections(icosphere(4)).empty());
 }
 
 TEST_CASE("self_intersections: the BVH finds what all pairs find", "[self_intersection]") {
   const int levels = GENERATE(1, 2, 3, 5);  // 80 ... 20480 faces
   const std::uint64_t seed = GENERATE(21u, 22u);
-  const double edges = GENERATE(1.0, 2.0);  // the displacement, in edge lengths
+  const double edges = GENERATE(1.0, 2.0);            // the displacement, in edge lengths
   const double amount = edges / double(1 << levels);  // icosphere edges: about 1.1 / 2^levels
   INFO("icosphere(" << levels << ") crumpled by " << amount << ", seed " << seed);
   if (levels == 5 && (seed != 21u || edges != 1.0)) return;  // one large case is enough
@@ -132,8 +134,8 @@ TEST_CASE("self_intersections: neighbours folded flat count, hinged ones do not"
   auto hinge = [](glm::dvec3 apex) {
     return from_faces({{0, 0, 0}, {2, 0, 0}, {1, 1, 0}, apex}, {{0, 1, 2}, {1, 0, 3}});
   };
-  CHECK(self_intersections(hinge({1, -1, 0})).empty());   // flat, opposite sides
-  CHECK(self_intersections(hinge({1, 0, 1})).empty());    // bent
+  CHECK(self_intersections(hinge({1, -1, 0})).empty());  // flat, opposite sides
+  CHECK(self_intersections(hinge({1, 0, 1})).empty());   // bent
   CHECK(self_intersections(hinge({1, 0.5, 1e-300})).empty());
   const std::vector<FacePair> folded = self_intersections(hinge({1, 0.5, 0}));
   REQUIRE(folded.size() == 1);
@@ -203,9 +205,9 @@ TEST_CASE("self_intersections: bad input", "[self_intersection][bad_input]") {
     check_points_on_both(mesh, mesh, pairs);
     for (const FacePair& p : pairs) CHECK(p.b != 3);  // it lies on its neighbours' sides only
     // A zero-area face whose side pierces another face is reported with it.
-    const Mesh pierce = from_faces({{0, 0, 0}, {2, 0, 0}, {0, 2, 0}, {0.5, 0.5, -1},
-                                    {0.5, 0.5, 1}, {0.5, 0.5, 2}},
-                                   {{0, 1, 2}, {3, 4, 5}});
+    const Mesh pierce =
+        from_faces({{0, 0, 0}, {2, 0, 0}, {0, 2, 0}, {0.5, 0.5, -1}, {0.5, 0.5, 1}, {0.5, 0.5, 2}},
+                   {{0, 1, 2}, {3, 4, 5}});
     const std::vector<FacePair> pierced = self_intersections(pierce);
     REQUIRE(pierced.size() == 1);
     check_points_on_both(pierce, pierce, pierced);

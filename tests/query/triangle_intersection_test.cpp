@@ -15,13 +15,13 @@
 //   - slivers: a corner 1e-17 off the opposite side;
 //   - zero-area triangles (the union of their sides): a segment piercing, a segment lying
 //     on a face, a point on a face and off it, two segments on one line.
+#include "query/triangle_intersection.h"
+
 #include <array>
 #include <cmath>
 #include <random>
 
 #include <catch2/catch.hpp>
-
-#include "query/triangle_intersection.h"
 
 using namespace dgp::query;
 using glm::dvec3;
@@ -58,7 +58,9 @@ const Tri kBase{dvec3{0, 0, 0}, dvec3{4, 0, 0}, dvec3{0, 4, 0}};
 }  // namespace
 
 TEST_CASE("triangles_intersect: disjoint and crossing", "[triangle_intersection]") {
-  SECTION("apart") { CHECK_FALSE(meet_in_every_order(kBase, {dvec3{5, 5, 1}, {6, 5, 1}, {5, 6, 2}})); }
+  SECTION("apart") {
+    CHECK_FALSE(meet_in_every_order(kBase, {dvec3{5, 5, 1}, {6, 5, 1}, {5, 6, 2}}));
+  }
   SECTION("parallel planes") {
     CHECK_FALSE(meet_in_every_order(kBase, {dvec3{0, 0, 1}, {4, 0, 1}, {0, 4, 1}}));
   }
@@ -73,17 +75,26 @@ TEST_CASE("triangles_intersect: disjoint and crossing", "[triangle_intersection]
   }
 }
 
-TEST_CASE("triangles_intersect: touching at a point or along a segment", "[triangle_intersection]") {
-  SECTION("vertex on face") { CHECK(meet_in_every_order(kBase, {dvec3{1, 1, 0}, {1, 1, 2}, {2, 1, 2}})); }
-  SECTION("vertex on edge") { CHECK(meet_in_every_order(kBase, {dvec3{2, 0, 0}, {2, -1, 2}, {3, -1, 2}})); }
-  SECTION("vertex on vertex") { CHECK(meet_in_every_order(kBase, {dvec3{4, 0, 0}, {5, 0, 1}, {5, 1, 1}})); }
+TEST_CASE("triangles_intersect: touching at a point or along a segment",
+          "[triangle_intersection]") {
+  SECTION("vertex on face") {
+    CHECK(meet_in_every_order(kBase, {dvec3{1, 1, 0}, {1, 1, 2}, {2, 1, 2}}));
+  }
+  SECTION("vertex on edge") {
+    CHECK(meet_in_every_order(kBase, {dvec3{2, 0, 0}, {2, -1, 2}, {3, -1, 2}}));
+  }
+  SECTION("vertex on vertex") {
+    CHECK(meet_in_every_order(kBase, {dvec3{4, 0, 0}, {5, 0, 1}, {5, 1, 1}}));
+  }
   SECTION("shared vertex only, hinged away") {
     CHECK(meet_in_every_order(kBase, {dvec3{0, 0, 0}, {-1, -1, 1}, {-2, 0, 1}}));
   }
   SECTION("edge lying in the other's face") {
     CHECK(meet_in_every_order(kBase, {dvec3{1, 1, 0}, {2, 1, 0}, {1, 1, 3}}));
   }
-  SECTION("shared edge, hinged") { CHECK(meet_in_every_order(kBase, {dvec3{4, 0, 0}, {0, 4, 0}, {3, 3, 2}})); }
+  SECTION("shared edge, hinged") {
+    CHECK(meet_in_every_order(kBase, {dvec3{4, 0, 0}, {0, 4, 0}, {3, 3, 2}}));
+  }
   SECTION("a corner one ulp above or below the face") {
     const double above = std::nextafter(0.0, 1.0), below = std::nextafter(0.0, -1.0);
     CHECK_FALSE(meet_in_every_order(kBase, {dvec3{1, 1, above}, {1, 1, 2}, {2, 1, 2}}));
@@ -92,18 +103,24 @@ TEST_CASE("triangles_intersect: touching at a point or along a segment", "[trian
 }
 
 TEST_CASE("triangles_intersect: coplanar triangles", "[triangle_intersection]") {
-  SECTION("overlapping") { CHECK(meet_in_every_order(kBase, {dvec3{1, 1, 0}, {5, 1, 0}, {1, 5, 0}})); }
+  SECTION("overlapping") {
+    CHECK(meet_in_every_order(kBase, {dvec3{1, 1, 0}, {5, 1, 0}, {1, 5, 0}}));
+  }
   SECTION("one inside the other") {
     CHECK(meet_in_every_order(kBase, {dvec3{0.5, 0.5, 0}, {1, 0.5, 0}, {0.5, 1, 0}}));
   }
-  SECTION("disjoint") { CHECK_FALSE(meet_in_every_order(kBase, {dvec3{3, 3, 0}, {5, 3, 0}, {3, 5, 0}})); }
+  SECTION("disjoint") {
+    CHECK_FALSE(meet_in_every_order(kBase, {dvec3{3, 3, 0}, {5, 3, 0}, {3, 5, 0}}));
+  }
   SECTION("touching along an edge, opposite sides") {
     CHECK(meet_in_every_order(kBase, {dvec3{4, 0, 0}, {0, 4, 0}, {4, 4, 0}}));
   }
   SECTION("folded flat onto each other (shared edge, same side)") {
     CHECK(meet_in_every_order(kBase, {dvec3{4, 0, 0}, {0, 4, 0}, {1, 1, 0}}));
   }
-  SECTION("touching at a vertex") { CHECK(meet_in_every_order(kBase, {dvec3{4, 0, 0}, {6, 0, 0}, {5, -2, 0}})); }
+  SECTION("touching at a vertex") {
+    CHECK(meet_in_every_order(kBase, {dvec3{4, 0, 0}, {6, 0, 0}, {5, -2, 0}}));
+  }
   SECTION("a vertex one ulp short of the other's edge") {
     const double short_of = std::nextafter(2.0, 3.0);
     CHECK_FALSE(meet_in_every_order(kBase, {dvec3{short_of, 2, 0}, {5, 3, 0}, {3, 5, 0}}));
@@ -156,7 +173,8 @@ TEST_CASE("triangles_intersect: equals the side-by-side definition on grid trian
   std::mt19937_64 rng(seed);
   INFO("seed " << seed << " grid " << grid);
   auto corner = [&] {
-    return dvec3(double(rng() % (grid + 1)), double(rng() % (grid + 1)), double(rng() % (grid + 1)));
+    return dvec3(double(rng() % (grid + 1)), double(rng() % (grid + 1)),
+                 double(rng() % (grid + 1)));
   };
   int meeting = 0, coplanar_or_degenerate = 0;
   for (int k = 0; k < 4000; ++k) {
