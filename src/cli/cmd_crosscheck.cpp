@@ -2,7 +2,8 @@
 // each file: the rebuild check (counts, Euler characteristic, boundary loops, faces), then
 // a seeded random flip/split/collapse sequence compared with OpenMesh's TriMesh. A mesh
 // with polygons is checked on a copy triangulated by the reference's triangulate_face.
-// Exit 1 if any check disagrees, else 2 if any file could not be checked, else 0.
+// Exit 1 if any check disagrees, else 2 if any file could not be checked, else 0. The
+// self-intersecting face pairs before and after are reported.
 // dgp crosscheck subdivision FILE... : the reference's Loop and Catmull-Clark against
 // OpenMesh's LoopT and CatmullClarkT (crosscheck/subdivision_check.h), same exit codes; it
 // also reports the self-intersecting face pairs before and after (gaining some fails).
@@ -39,7 +40,9 @@ void print_local_ops(const std::string& file, const CrosscheckReport& r, std::ui
   std::cout << file << ": local ops " << (r.passed ? "agree" : "DISAGREE") << ": " << r.operations
             << " operations compared (" << r.flips << " flips, " << r.splits << " splits, "
             << r.collapses << " collapses applied; " << r.refusals_agreed << " refusals agreed; "
-            << r.excluded << " excluded by collapse rule 5 [ours]), seed " << seed << '\n';
+            << r.excluded << " excluded by collapse rule 5 [ours]), seed " << seed
+            << "; self-intersecting face pairs: input " << r.self_intersections_before << ", ours "
+            << r.self_intersections_after << '\n';
   if (!r.passed) std::cout << file << ": first disagreement: " << r.first_disagreement << '\n';
 }
 

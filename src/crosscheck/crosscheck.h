@@ -21,6 +21,9 @@ struct CrosscheckReport {
   std::size_t excluded = 0;         // refusals by an [ours] rule, which OpenMesh allows
   std::size_t flips = 0, splits = 0, collapses = 0;  // operations applied on both sides
   std::string first_disagreement;                    // empty when passed
+  // Self-intersecting face pairs (query::self_intersections) of the input and of ours at the
+  // end, reported only: random flips and collapses may fold a surface through itself.
+  std::size_t self_intersections_before = 0, self_intersections_after = 0;
 };
 
 // Rebuilds `mesh` in OpenMesh (PolyMesh, faces in our order) and back (OpenMesh -> soup ->

@@ -14,6 +14,7 @@
 #include "crosscheck/face_sets.h"
 #include "mesh/geometry.h"
 #include "mesh/validate.h"
+#include "query/self_intersection.h"
 
 namespace dgp {
 namespace {
@@ -52,6 +53,7 @@ class Session {
     }
     if (report_.passed) compare();
     if (report_.passed) finish();
+    if (report_.passed) report_.self_intersections_after = query::self_intersections(ours_).size();
     return report_;
   }
 
@@ -205,7 +207,10 @@ CrosscheckReport crosscheck_local_ops(const Mesh& mesh, const LocalOpsOptions& o
   for (Face f : mesh.faces())
     if (!f.is_triangle())
       throw InvalidInput("crosscheck_local_ops: " + to_string(f) + " is not a triangle");
-  return Session(mesh, options).run();
+  const std::size_t before = query::self_intersections(mesh).size();
+  CrosscheckReport report = Session(mesh, options).run();
+  report.self_intersections_before = before;
+  return report;
 }
 
 CrosscheckReport crosscheck_local_ops(const Mesh& mesh, std::size_t operations,

@@ -73,6 +73,9 @@ if(TARGET dgp)
     dgp_cli_test("crosscheck subdivision reports self-intersections" CODE 0
                  ARGS crosscheck subdivision scenes/nefertiti.off --scheme loop
                  STDOUT "agree [^\n]*; self-intersecting face pairs: input 0, ours 0\\)\n$")
+    dgp_cli_test("crosscheck local-ops reports self-intersections" CODE 0
+                 ARGS crosscheck local-ops scenes/nefertiti.off --ops 200
+                 STDOUT "local ops agree: [^\n]*; self-intersecting face pairs: input 0, ours [0-9]+\n$")
     dgp_cli_test("crosscheck subdivision counts the input's self-intersections" CODE 0
                  ARGS crosscheck subdivision ${fan} --scheme loop
                  STDOUT "agree [^\n]*; self-intersecting face pairs: input 1, ours [0-9]+\\)\n$")
