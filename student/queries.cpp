@@ -37,4 +37,23 @@ std::optional<TriangleHit> ray_triangle_intersect([[maybe_unused]] const glm::dv
   throw NotImplemented("ray_triangle_intersect", "A6 §6");
 }
 
+// Extra credit: whether closed triangles (p0, p1, p2) and (q0, q1, q2) share a point.
+bool triangles_intersect([[maybe_unused]] const glm::dvec3& p0, [[maybe_unused]] const glm::dvec3& p1,
+                         [[maybe_unused]] const glm::dvec3& p2, [[maybe_unused]] const glm::dvec3& q0,
+                         [[maybe_unused]] const glm::dvec3& q1,
+                         [[maybe_unused]] const glm::dvec3& q2) {
+  throw NotImplemented("triangles_intersect", "A6 §7.1");
+}
+
+// Extra credit: the pairs of faces that intersect away from what they share, trying every pair.
+std::vector<FacePair> self_intersections_naive([[maybe_unused]] const Mesh& mesh) {
+  throw NotImplemented("self_intersections_naive", "A6 §7.2");
+}
+
+// Extra credit: self_intersections_naive's pairs, comparing only faces in overlapping boxes.
+std::vector<FacePair> self_intersections_bvh([[maybe_unused]] const Mesh& mesh,
+                                             [[maybe_unused]] const Bvh& bvh) {
+  throw NotImplemented("self_intersections_bvh", "A6 §7.3");
+}
+
 }  // namespace dgp::student

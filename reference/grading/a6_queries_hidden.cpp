@@ -17,6 +17,25 @@ TestCase hidden(TestCase test) {
 
 const MeshMaker kNefertiti = fixed([] { return scene("nefertiti.off"); });
 
+// A6x (extra credit, §7): a scan with vertices pushed through it, and lattice pairs.
+void add_intersection_hidden_tests(std::vector<TestCase>& tests) {
+  TestCase scene_test = hidden(query_test(
+      "A6x.self.scene", "self_intersections_naive and _bvh: a scan with 3 vertices pushed through",
+      TestKind::Random, 2,
+      [](std::uint64_t seed) { return pushed_through(scene("nefertiti.off"), 3, seed); },
+      [](const Mesh&, std::uint64_t) {
+        return std::vector<QueryItem>{
+            {QueryKind::SelfNaive}, {QueryKind::BuildBvh}, {QueryKind::SelfBvh}};
+      }));
+  scene_test.assignment = "A6x";
+  tests.push_back(scene_test);
+  TestCase lattice_test = hidden(query_test(
+      "A6x.triangles.lattice", "triangles_intersect: 500 pairs of triangles of the lattice {0,1,2}^3",
+      TestKind::Boundary, 1, fixed(single_triangle), lattice_pairs(500, 2)));
+  lattice_test.assignment = "A6x";
+  tests.push_back(lattice_test);
+}
+
 }  // namespace
 
 void add_a6_queries_hidden_tests(std::vector<TestCase>& tests) {
@@ -37,6 +56,7 @@ void add_a6_queries_hidden_tests(std::vector<TestCase>& tests) {
       "A6.bvh.structure_grid", "build_bvh: a valid BVH of a jittered triangle grid", TestKind::Easy,
       3, jittered_by_seed([] { return grid(12, 12); }, 0.3),
       [](const Mesh&, std::uint64_t) { return std::vector<QueryItem>{{QueryKind::BuildBvh}}; })));
+  add_intersection_hidden_tests(tests);
 }
 
 }  // namespace dgp::grader

@@ -18,6 +18,7 @@
 //   distances, and checks that the point lies on the face returned.
 // - The grader's tolerance: points and distances within 1e-9 of the bounding-box diagonal.
 
+#include <compare>
 #include <optional>
 #include <vector>
 
@@ -92,5 +93,34 @@ using RayTriangleIntersect = std::optional<TriangleHit>(const glm::dvec3& origin
                                                         const glm::dvec3& direction,
                                                         const glm::dvec3& a, const glm::dvec3& b,
                                                         const glm::dvec3& c);
+
+// A pair of faces that intersect (§7), smaller index first.
+struct FacePair {
+  Index a = kNoIndex, b = kNoIndex;  // a < b
+  auto operator<=>(const FacePair&) const = default;
+};
+
+// Extra credit (§7). Whether the closed triangles (p0, p1, p2) and (q0, q1, q2) share at
+// least one point: touching at a corner or along a side counts, and so does one lying
+// inside the other in a common plane. A zero-area triangle is the union of its sides (a
+// point when its corners coincide). Judged against the framework's exact test; every
+// decision should be the sign of an orientation determinant (a sliver is a triangle, not
+// its sides). \throw InvalidInput for a non-finite coordinate [O(1)]. [handout A6 §7.1]
+using TrianglesIntersect = bool(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& p2,
+                                const glm::dvec3& q0, const glm::dvec3& q1, const glm::dvec3& q2);
+
+// Every pair of faces of the triangle mesh that intersect anywhere except at the vertices
+// or the edge they share (CGAL's self_intersections definition): faces sharing an edge
+// intersect when they are folded flat onto each other (coplanar, on the same side of the
+// edge); faces sharing one vertex intersect when the side opposite that vertex of one meets
+// the other. Each pair once, a < b, sorted; by trying every pair of faces. \throw
+// InvalidInput for a mesh without faces, a non-triangle face or a non-finite position
+// [O(F^2)]. [handout A6 §7.2]
+using SelfIntersectionsNaive = std::vector<FacePair>(const Mesh& mesh);
+
+// self_intersections_naive's answer through `bvh` (built by build_bvh for this mesh), by
+// comparing only faces in overlapping boxes. \throw as self_intersections_naive, and for an
+// empty BVH [O(F log F + pairs) typical]. [handout A6 §7.3]
+using SelfIntersectionsBvh = std::vector<FacePair>(const Mesh& mesh, const Bvh& bvh);
 
 }  // namespace dgp

@@ -28,12 +28,16 @@ struct TestCase;
 // Bvh: closest_point_bvh(input, bvh, p) with the runner's one build_bvh(input); BuildBvh:
 // that build alone (its nodes are reported); Ray: ray_triangle_intersect(p, d, a, b, c);
 // BadInput: closest_point_on_triangle with a NaN coordinate (must throw InvalidInput).
+// Extra credit (§7): TrianglePair: triangles_intersect(a, b, c, q0, q1, q2); SelfNaive:
+// self_intersections_naive(input); SelfBvh: self_intersections_bvh(input, bvh) with the
+// runner's one build_bvh(input).
 // Nothing is timed here: the judge times whole runs from outside (timing.h).
-enum class QueryKind { Triangle, Mesh, Bvh, BuildBvh, Ray, BadInput };
+enum class QueryKind { Triangle, Mesh, Bvh, BuildBvh, Ray, BadInput, TrianglePair, SelfNaive, SelfBvh };
 const char* to_string(QueryKind kind);  // "triangle", "mesh", ...
 struct QueryItem {
   QueryKind kind = QueryKind::Triangle;
   glm::dvec3 p{0.0}, d{0.0}, a{0.0}, b{0.0}, c{0.0};
+  glm::dvec3 q0{0.0}, q1{0.0}, q2{0.0};  // TrianglePair: the second triangle
   bool operator==(const QueryItem&) const = default;
 };
 // "the closest point to (..) on triangle (..), (..), (..)", "the ray from (..) along (..) ..."
@@ -46,8 +50,9 @@ struct QueryAnswer {
   glm::dvec3 point{0.0};
   double distance = 0;
   Index face = kNoIndex;
-  bool hit = false;  // Ray
+  bool hit = false;  // Ray; TrianglePair: whether they intersect
   double t = 0, u = 0, v = 0;
+  std::vector<std::array<Index, 2>> pairs;  // SelfNaive, SelfBvh: the face pairs, in order
   std::string message;
   bool operator==(const QueryAnswer&) const = default;
 };
@@ -93,7 +98,8 @@ void set_queries_task(Task& task, const QueriesTask& payload);
 // \throw InvalidInput naming the bad field.
 QueriesTask queries_task(const Task& task);
 void set_queries_result(RunResult& result, const QueriesResult& payload);
-// Reads the untrusted payload: at most `max_answers` answers and 4 million BVH nodes,
+// Reads the untrusted payload: at most `max_answers` answers, 4 million BVH nodes and
+// 4 million face pairs per answer,
 // every field type-checked; a stopped result has no answers. \throw IOError naming
 // `name` ("garbled result: ...").
 QueriesResult queries_result(const RunResult& result, std::size_t max_answers,

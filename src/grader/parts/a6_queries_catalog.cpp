@@ -309,6 +309,7 @@ void add_a6_queries_tests(std::vector<TestCase>& tests) {
   add_triangle(tests);
   add_mesh_and_bvh(tests);
   add_ray(tests);
+  add_a6_intersection_tests(tests);
 }
 
 }  // namespace dgp::grader

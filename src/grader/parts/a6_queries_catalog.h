@@ -20,4 +20,16 @@ TestCase query_test(std::string id, std::string title, TestKind kind, double poi
 std::vector<QueryItem> mesh_point_queries(QueryKind kind, const Mesh& mesh, std::uint64_t seed,
                                           std::size_t count);
 
+// `mesh` with `count` random vertices (drawn with `seed`) moved through the middle of its
+// box to the far side (v -> middle - 1.3 (v - middle)): their faces pierce those opposite.
+Mesh pushed_through(Mesh mesh, std::size_t count, std::uint64_t seed);
+// `count` pairs of triangles with corners in the lattice {0, ..., n}^3: for small n, every
+// kind of degenerate contact (parts/a6_queries_catalog_intersect.cpp).
+QueryMaker lattice_pairs(std::size_t count, int n);
+
 }  // namespace dgp::grader::entries
+
+namespace dgp::grader {
+// A6x, the extra credit of handout A6 §7 (parts/a6_queries_catalog_intersect.cpp).
+void add_a6_intersection_tests(std::vector<TestCase>& tests);
+}  // namespace dgp::grader

@@ -103,9 +103,15 @@ std::string check_ray(const QueryAnswer& a, const QueryItem& q, bool exact_edges
   return "hit at t = " + num(a.t) + ", expected t = " + num(want->t);
 }
 
+// What the framework computes once per judged result.
+struct Oracles {
+  std::optional<query::TriangleBvh> nearest;
+  std::optional<std::vector<query::FacePair>> self_intersections;
+};
+
 std::string check_answer(const TestCase& test, const QueryItem& q, const QueryAnswer& a,
-                         const Mesh& input, const QueriesResult& yours,
-                         std::optional<query::TriangleBvh>& oracle, double mesh_tol) {
+                         const Mesh& input, const QueriesResult& yours, Oracles& oracle,
+                         double mesh_tol) {
   if (q.kind == QueryKind::BadInput) {
     if (a.status == OutcomeStatus::Threw && a.invalid_input) return "";
     return a.status == OutcomeStatus::Returned
@@ -122,14 +128,19 @@ std::string check_answer(const TestCase& test, const QueryItem& q, const QueryAn
     }
     case QueryKind::Mesh:
     case QueryKind::Bvh:
-      if (!oracle) oracle = query::TriangleBvh::from_mesh(input);
-      return check_mesh_point(a, q, input, *oracle, mesh_tol);
+      if (!oracle.nearest) oracle.nearest = query::TriangleBvh::from_mesh(input);
+      return check_mesh_point(a, q, input, *oracle.nearest, mesh_tol);
     case QueryKind::BuildBvh: {
       if (!yours.bvh) return "no BVH reported";
       const std::vector<std::string> problems = bvh_problems(input, *yours.bvh);
       return problems.empty() ? "" : "the BVH is not valid: " + problems.front();
     }
     case QueryKind::Ray: return check_ray(a, q, query_spec(test).exact_edges);
+    case QueryKind::TrianglePair: return triangle_pair_problem(q, a);
+    case QueryKind::SelfNaive:
+    case QueryKind::SelfBvh:
+      if (!oracle.self_intersections) oracle.self_intersections = query::self_intersections(input);
+      return face_pairs_problem(a.pairs, *oracle.self_intersections);
     case QueryKind::BadInput: break;
   }
   return "";
@@ -140,6 +151,9 @@ const char* reason_for(QueryKind kind) {
     case QueryKind::BuildBvh: return "invalid BVH";
     case QueryKind::BadInput: return "accepted bad input";
     case QueryKind::Ray: return "wrong hit";
+    case QueryKind::TrianglePair: return "wrong intersection";
+    case QueryKind::SelfNaive:
+    case QueryKind::SelfBvh: return "wrong face pairs";
     default: return "wrong closest point";
   }
 }
@@ -150,7 +164,7 @@ Verdict judge_queries(const TestCase& test, const Mesh& input, const std::vector
                       const QueriesResult& yours) {
   const FreezeGuard frozen(input);
   const double mesh_tol = 1e-9 * std::max(bounding_box(input).diagonal(), 1e-300);
-  std::optional<query::TriangleBvh> oracle;
+  Oracles oracle;
   for (std::size_t k = 0; k < items.size(); ++k) {
     if (k >= yours.answers.size())
       return fail("incomplete result", "the runner answered " +

@@ -8,6 +8,7 @@
 #include "grader/catalog.h"
 #include "grader/judge.h"
 #include "grader/parts/a6_queries.h"
+#include "query/self_intersection.h"
 
 namespace dgp::grader {
 
@@ -22,6 +23,13 @@ Verdict judge_queries(const TestCase& test, const Mesh& input, const std::vector
 // each node reached once from the root, boxes inside their parent's and holding their
 // leaves' corners, leaves of 1 to 8 faces, every face in exactly one leaf [O(nodes + F)].
 std::vector<std::string> bvh_problems(const Mesh& mesh, const ReportedBvh& bvh);
+
+// §7 (parts/a6_queries_judge_intersect.cpp), "" when right: triangles_intersect's answer
+// to a TrianglePair item against the framework's exact test; the face pairs reported
+// against the framework's self_intersections (each once, smaller face first, sorted).
+std::string triangle_pair_problem(const QueryItem& q, const QueryAnswer& a);
+std::string face_pairs_problem(const std::vector<std::array<Index, 2>>& yours,
+                               const std::vector<query::FacePair>& want);
 
 // Speed-up (parts/a6_queries_speedup.cpp): `test`'s naive queries and as many BVH queries
 // (the BVH built once per run) in separate runs of `runner` in subfolders of `folder`

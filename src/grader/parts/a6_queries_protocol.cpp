@@ -14,8 +14,9 @@ namespace {
 
 using nlohmann::json;
 
-constexpr std::array<const char*, 6> kKinds = {"triangle",  "mesh", "bvh",
-                                               "build_bvh", "ray",  "bad_input"};
+constexpr std::array<const char*, 9> kKinds = {
+    "triangle", "mesh", "bvh", "build_bvh", "ray", "bad_input", "triangle_pair", "self_naive",
+    "self_bvh"};
 constexpr std::size_t kMaxNodes = std::size_t{4} << 20;
 
 std::string format(const glm::dvec3& p) {
@@ -49,6 +50,7 @@ json answer_to_json(const QueryAnswer& a) {
             {"v", a.v}};
   if (a.invalid_input) j["invalid_input"] = true;
   if (!a.message.empty()) j["message"] = a.message;
+  if (!a.pairs.empty()) j["pairs"] = a.pairs;
   return j;
 }
 
@@ -58,6 +60,17 @@ glm::dvec3 point_from(const json& j) {
   for (std::size_t k = 0; k < 3; ++k)
     p[int(k)] = j[k].is_null() ? std::nan("") : j[k].get<double>();
   return p;
+}
+
+std::vector<std::array<Index, 2>> pairs_from_json(const json& j) {
+  if (!j.is_array() || j.size() > kMaxNodes)
+    throw InvalidInput("'pairs' is not an array of a sensible size");
+  std::vector<std::array<Index, 2>> pairs;
+  for (const json& pair : j) {
+    if (!pair.is_array() || pair.size() != 2) throw InvalidInput("a face pair is not 2 indices");
+    pairs.push_back({index_from(pair[0]), index_from(pair[1])});
+  }
+  return pairs;
 }
 
 QueryAnswer answer_from_json(const json& j) {
@@ -76,6 +89,7 @@ QueryAnswer answer_from_json(const json& j) {
   a.t = number(j, "t"), a.u = number(j, "u"), a.v = number(j, "v");
   a.invalid_input = j.value("invalid_input", false);
   if (j.contains("message")) a.message = j["message"].get<std::string>().substr(0, 4000);
+  if (j.contains("pairs")) a.pairs = pairs_from_json(j["pairs"]);
   return a;
 }
 
@@ -113,6 +127,11 @@ std::string describe(const QueryItem& item) {
       return "the ray from " + format(item.p) + " along " + format(item.d) + " and triangle " +
              triangle;
     case QueryKind::BadInput: return "closest_point_on_triangle with a NaN coordinate";
+    case QueryKind::TrianglePair:
+      return "triangles " + triangle + " and " + format(item.q0) + ", " + format(item.q1) + ", " +
+             format(item.q2);
+    case QueryKind::SelfNaive: return "self_intersections_naive on the input mesh";
+    case QueryKind::SelfBvh: return "self_intersections_bvh on the input mesh";
   }
   return "?";
 }
@@ -122,12 +141,11 @@ namespace {
 json queries_to_json(const std::vector<QueryItem>& items) {
   json list = json::array();
   for (const QueryItem& q : items) {
-    list.push_back({{"kind", to_string(q.kind)},
-                    {"p", to_json(q.p)},
-                    {"d", to_json(q.d)},
-                    {"a", to_json(q.a)},
-                    {"b", to_json(q.b)},
-                    {"c", to_json(q.c)}});
+    json item = {{"kind", to_string(q.kind)}, {"p", to_json(q.p)}, {"d", to_json(q.d)},
+                 {"a", to_json(q.a)},         {"b", to_json(q.b)}, {"c", to_json(q.c)}};
+    if (q.kind == QueryKind::TrianglePair)
+      item["q"] = json::array({to_json(q.q0), to_json(q.q1), to_json(q.q2)});
+    list.push_back(item);
   }
   return list;
 }
@@ -148,6 +166,13 @@ std::vector<QueryItem> queries_from_json(const json& j) {
     item.a = position_from_json(member(q, "a"), "a");
     item.b = position_from_json(member(q, "b"), "b");
     item.c = position_from_json(member(q, "c"), "c");
+    if (item.kind == QueryKind::TrianglePair) {
+      const json& second = member(q, "q");
+      if (!second.is_array() || second.size() != 3) throw InvalidInput("'q' is not 3 points");
+      item.q0 = position_from_json(second[0], "q");
+      item.q1 = position_from_json(second[1], "q");
+      item.q2 = position_from_json(second[2], "q");
+    }
     items.push_back(item);
   }
   return items;

@@ -23,6 +23,12 @@ QueryAnswer from_point(const ClosestPoint& found) {
   return answer;
 }
 
+QueryAnswer from_pairs(const std::vector<FacePair>& pairs) {
+  QueryAnswer answer;
+  for (const FacePair& pair : pairs) answer.pairs.push_back({pair.a, pair.b});
+  return answer;
+}
+
 ReportedBvh report(const Bvh& bvh) {
   ReportedBvh reported;
   for (const BvhNode& n : bvh.nodes) {
@@ -59,6 +65,13 @@ QueryAnswer answer(const QueryItem& q, const Track& track, const Mesh& mesh,
       const glm::dvec3 nan(std::numeric_limits<double>::quiet_NaN(), 0, 0);
       return from_point(track.closest_point_on_triangle(nan, q.a, q.b, q.c));
     }
+    case QueryKind::TrianglePair: {
+      QueryAnswer a;
+      a.hit = track.triangles_intersect(q.a, q.b, q.c, q.q0, q.q1, q.q2);
+      return a;
+    }
+    case QueryKind::SelfNaive: return from_pairs(track.self_intersections_naive(mesh));
+    case QueryKind::SelfBvh: return from_pairs(track.self_intersections_bvh(mesh, built()));
   }
   return {};
 }

@@ -16,6 +16,19 @@ using namespace timing;
 // BVH queries per naive query: enough BVH work to stand out of the noise.
 constexpr std::size_t kBvhQueriesPerNaive = 10;
 
+// The BVH query answering a naive one: closest points (§5) or self-intersections (§7.3).
+QueryKind through_bvh(QueryKind naive) {
+  return naive == QueryKind::SelfNaive ? QueryKind::SelfBvh : QueryKind::Bvh;
+}
+const char* function_of(QueryKind kind) {
+  switch (kind) {
+    case QueryKind::SelfNaive: return "self_intersections_naive";
+    case QueryKind::SelfBvh: return "self_intersections_bvh";
+    case QueryKind::Bvh: return "closest_point_bvh";
+    default: return "closest_point_on_mesh";
+  }
+}
+
 }  // namespace
 
 Verdict run_and_judge_speedup(const TestCase& test, const fs::path& runner,
@@ -26,7 +39,7 @@ Verdict run_and_judge_speedup(const TestCase& test, const fs::path& runner,
   for (std::size_t k = 0; k < kBvhQueriesPerNaive; ++k) {
     for (const QueryItem& q : naive.queries) {
       QueryItem item = q;
-      item.kind = QueryKind::Bvh;
+      item.kind = through_bvh(q.kind);
       bvh.queries.push_back(item);
     }
   }
@@ -66,9 +79,11 @@ Verdict run_and_judge_speedup(const TestCase& test, const fs::path& runner,
   }
   const double ratio = cost[0] / cost[1];
   if (ratio >= spec.min_speedup) return {true, "passed", ""};
+  const QueryKind naive_kind = naive.queries.front().kind;
   return {false, "too slow",
-          "closest_point_bvh was " + number(ratio) +
-              " times as fast as closest_point_on_mesh per query, expected at least " +
+          std::string(function_of(through_bvh(naive_kind))) + " was " + number(ratio) +
+              " times as fast as " + function_of(naive_kind) +
+              " per query, expected at least " +
               number(spec.min_speedup) +
               " (CPU time measured by the judge: " + std::to_string(naive.queries.size()) +
               " naive queries " + seconds(cost[0] * static_cast<double>(naive.queries.size())) +
