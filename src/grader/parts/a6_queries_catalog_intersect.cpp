@@ -90,9 +90,9 @@ QueryItem touching_pair(Rng& rng, std::size_t k) {
 }
 
 // Zero-area triangles (three collinear corners, a repeated corner, a single point) against
-// lattice triangles and each other, in {0..4}^3 (doubled, so midpoints are lattice points).
+// lattice triangles and each other, in {0, 2, 4}^3 (even, so midpoints are lattice points).
 QueryItem degenerate_pair(Rng& rng, std::size_t k) {
-  const dvec3 a = lattice(rng, 4, 2), b = lattice(rng, 4, 2);
+  const dvec3 a = lattice(rng, 2, 2), b = lattice(rng, 2, 2);
   dvec3 c = a;
   switch (k % 4) {
     case 0: c = (a + b) / 2.0; break;    // collinear, c between
@@ -102,10 +102,10 @@ QueryItem degenerate_pair(Rng& rng, std::size_t k) {
   }
   const dvec3 p1 = k % 4 == 3 ? a : b;
   if (k % 3 == 0) {
-    const dvec3 d = lattice(rng, 4, 2), e = lattice(rng, 4, 2);
+    const dvec3 d = lattice(rng, 2, 2), e = lattice(rng, 2, 2);
     return pair_query(a, p1, c, d, e, (d + e) / 2.0);
   }
-  return pair_query(a, p1, c, lattice(rng, 4, 2), lattice(rng, 4, 2), lattice(rng, 4, 2));
+  return pair_query(a, p1, c, lattice(rng, 2, 2), lattice(rng, 2, 2), lattice(rng, 2, 2));
 }
 
 // A sliver a, b, (a + b) / 2 + w (|w| = 1e-6 |b - a|, w across ab) and a needle triangle
