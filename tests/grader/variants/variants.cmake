@@ -263,6 +263,36 @@ dgp_variant(mesh_tie_mixes_faces FILE queries/queries.cpp ONLY "A6.*"
     if (q.distance < best.distance) best.point = q.point, best.distance = q.distance;]]
   WHAT "naive mesh query that, on a tie, returns one face's point with the other face")
 
+# A6x (extra credit, §7): one variant per rule of the triangle test and of the face pairs.
+dgp_variant(triangles_skip_coplanar FILE queries/intersection.cpp ONLY "A6x.*"
+  FIND [[if (sp == 0 && sq == 0) return coplanar_segment_meets(p, q, a, b, c);]]
+  REPLACE [[if (sp == 0 && sq == 0) return false && coplanar_segment_meets(p, q, a, b, c);]]
+  WHAT "triangle test that calls every coplanar pair disjoint")
+dgp_variant(triangles_open FILE queries/intersection.cpp ONLY "A6x.*"
+  FIND [[return (s1 >= 0 && s2 >= 0 && s3 >= 0) || (s1 <= 0 && s2 <= 0 && s3 <= 0);]]
+  REPLACE [[return (s1 > 0 && s2 > 0 && s3 > 0) || (s1 < 0 && s2 < 0 && s3 < 0);]]
+  WHAT "triangle test on open triangles (touching along a side or at a corner is a miss)")
+dgp_variant(triangles_ignore_zero_area FILE queries/intersection.cpp ONLY "A6x.*"
+  FIND [[    return segments_meet(p, q, a, b) || segments_meet(p, q, b, c) || segments_meet(p, q, c, a);]]
+  REPLACE [[    return false && segments_meet(p, q, a, b);]]
+  WHAT "triangle test for which a zero-area triangle meets nothing")
+dgp_variant(triangles_sliver_threshold FILE queries/intersection.cpp ONLY "A6x.*"
+  FIND [[return n.x == 0 && n.y == 0 && n.z == 0;]]
+  REPLACE [[return glm::length(n) <= 1e-4 * (glm::dot(b - a, b - a) + glm::dot(c - a, c - a));]]
+  WHAT "triangle test that turns slivers into their sides with a loose zero-area threshold")
+dgp_variant(self_no_folded_edges FILE queries/intersection_mesh.cpp ONLY "A6x.*"
+  FIND [[return glm::dot(na, b - u) == 0 && glm::dot(na, nb) > 0;]]
+  REPLACE [[return false && glm::dot(na, nb) > 0;]]
+  WHAT "self-intersections that never report two faces folded flat over their edge")
+dgp_variant(self_shared_vertex_counts FILE queries/intersection_mesh.cpp ONLY "A6x.*"
+  FIND [[  if (shared == 0) return triangles_intersect(p[0], p[1], p[2], q[0], q[1], q[2]);]]
+  REPLACE [[  if (shared <= 1) return triangles_intersect(p[0], p[1], p[2], q[0], q[1], q[2]);]]
+  WHAT "self-intersections that count faces meeting only at their shared vertex")
+dgp_variant(self_bvh_skips_node_with_itself FILE queries/intersection_mesh.cpp ONLY "A6x.*"
+  FIND [[stack.insert(stack.end(), {{x.left, x.left}, {x.right, x.right}, {x.left, x.right}});]]
+  REPLACE [[stack.insert(stack.end(), {{x.left, x.right}});]]
+  WHAT "BVH pair walk that compares a node's children with each other but not each with itself")
+
 # A2: one variant per rule of each scheme, and the two ways of getting the order wrong.
 dgp_variant(loop_edge_weight FILE subdivision/loop.cpp ONLY "A2.loop.*"
   FIND [[: 0.375 * ends + 0.125 * (h.next().tip().position() +]]
