@@ -8,3 +8,14 @@ if(TARGET dgp_reference)
                       ARGS replay A6.bvh.structure -o ${grader_work}/replay6
                       STDOUT "FAILED: not implemented")
 endif()
+
+# A6x: a submission borrowing the framework's exact triangle test is refused (instructor
+# tree, like the other hostile submissions).
+if(TARGET dgp_reference)
+  add_test(NAME "cli: A6x submission calling dgp::query is refused"
+           COMMAND ${CMAKE_COMMAND} -DDGP=$<TARGET_FILE:dgp> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DWORK=${grader_work}/a6x_hostile
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/parts/a6_queries_hostile.cmake)
+  set_tests_properties("cli: A6x submission calling dgp::query is refused"
+                       PROPERTIES LABELS "cli;grader")
+endif()
