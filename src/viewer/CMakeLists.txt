@@ -11,6 +11,7 @@ add_library(dgp_viewer_core STATIC
   core/display.cpp
   core/geometry_cache.cpp
   core/highlight.cpp
+  core/intersections.cpp
   core/raw.cpp
   core/replay.cpp
   core/run.cpp
@@ -21,7 +22,7 @@ add_library(dgp_viewer_core STATIC
   core/stats.cpp
 )
 # dgp_grader_runner: a failed graded test replays its own operations as the runner does.
-target_link_libraries(dgp_viewer_core PUBLIC dgp_assignment dgp_journal dgp_mesh
+target_link_libraries(dgp_viewer_core PUBLIC dgp_assignment dgp_journal dgp_mesh dgp_query
                       dgp_grader_runner nlohmann_json::nlohmann_json Threads::Threads)
 
 # Debian's libimgui.a already holds the compiled GLFW and OpenGL 3 backends (the opengl3

@@ -51,10 +51,12 @@ void set_option(DisplayOptions& options, std::string_view name, std::string_view
     options.boundary = parse_bool(name, value);
   else if (name == "presentation")
     options.presentation = parse_bool(name, value);
+  else if (name == "intersections")
+    options.intersections = parse_bool(name, value);
   else {
     throw InvalidInput("unknown display option '" + std::string(name) +
                        "' (shading, color_map, wireframe, vertices, arrows, boundary, "
-                       "presentation)");
+                       "presentation, intersections)");
   }
 }
 

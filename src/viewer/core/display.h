@@ -22,6 +22,7 @@ struct DisplayOptions {
   bool arrows = false;        // halfedge arrows inside their faces
   bool boundary = true;       // boundary loops highlighted
   bool presentation = false;  // large fonts, high contrast, key legend
+  bool intersections = false;  // faces crossing another face in the warning colour
 };
 
 const char* color_map_name(ColorMap map);   // "none", "valence", "angle", "scalar"
@@ -44,6 +45,7 @@ inline constexpr Rgba kVertex{25, 25, 30, 255};
 inline constexpr Rgba kSelection{255, 150, 0, 255};  // orange
 inline constexpr Rgba kFocus{255, 0, 255, 255};      // magenta: the current step's elements
 inline constexpr Rgba kCulprit{255, 0, 0, 255};      // red: what broke an invariant
+inline constexpr Rgba kIntersecting{255, 215, 0, 255};  // yellow: faces crossing another
 inline constexpr Rgba kBackground{255, 255, 255, 255};
 inline constexpr Rgba kPresentationBackground{0, 0, 0, 255};
 }  // namespace colors

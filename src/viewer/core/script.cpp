@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "mesh/io.h"
+#include "viewer/core/intersections.h"
 #include "viewer/core/scene.h"
 
 namespace dgp::viewer {
@@ -54,6 +55,8 @@ const std::map<std::string, Arity>& commands() {
       {"expect_divergence", {1, 1}},
       {"expect_steps_at_least", {1, 1}},
       {"expect_message", {1, -1}},
+      {"next_intersection", {0, 0}},
+      {"expect_intersections", {1, 1}},
   };
   return table;
 }
@@ -213,6 +216,8 @@ bool timeline_command(ScriptHost& host, const Command& c) {
     s.next(parse_step_kind(c.words[1]));
   } else if (w == "prev") {
     s.previous(parse_step_kind(c.words[1]));
+  } else if (w == "next_intersection") {
+    seek_next_new_intersection(s);
   } else if (w == "undo") {
     s.undo();
   } else if (w == "redo") {
@@ -312,6 +317,11 @@ void expect_command(ScriptHost& host, const Command& c, std::ostream& log) {
       throw ScriptCheckFailed("expected at least " + c.words[1] + " steps, there are " +
                               std::to_string(s.steps()));
     }
+  } else if (w == "expect_intersections") {
+    const std::size_t pairs = self_intersecting_pairs(s.mesh()).size();
+    if (long(pairs) != whole(c.words[1]))
+      throw ScriptCheckFailed("expected " + c.words[1] + " intersecting face pairs, there are " +
+                              std::to_string(pairs));
   } else if (w == "expect_message") {
     if (s.message().text.find(rest(c, 1)) == std::string::npos) {
       throw ScriptCheckFailed("expected the message to contain '" + rest(c, 1) + "', it is '" +

@@ -14,6 +14,8 @@
 //   camera YAW PITCH [ZOOM] | fit | orbit DX DY | zoom STEPS | size W H
 //   screenshot NAME.png | screenshot_ui NAME.png (with the panels)   print          expect_cursor N
 //   | expect_label TEXT expect_steps_at_least N | expect_message TEXT
+//   set intersections on           next_intersection (the next step adding a crossing pair)
+//   expect_intersections N (intersecting face pairs of the mesh shown)
 
 #include <iosfwd>
 #include <optional>

@@ -11,6 +11,7 @@
 #include "mesh/errors.h"
 #include "mesh/geometry.h"
 #include "mesh/io.h"
+#include "viewer/core/intersections.h"
 #include "viewer/core/replay.h"
 #include "viewer/gl/gl.h"
 
@@ -94,6 +95,11 @@ void App::update(View& view) {
     view.cache.update(view.session->mesh(), changes.touched, color_source());
   }
   view.renderer->sync(view.cache);
+  if (changes.rebuild || !changes.touched.empty()) view.intersecting_stale = true;
+  if (display_.intersections && view.intersecting_stale) {
+    view.intersecting = faces_of(self_intersecting_pairs(view.session->mesh()));
+    view.intersecting_stale = false;
+  }
 }
 
 void App::frame() {
@@ -115,8 +121,13 @@ void App::frame() {
   }
 }
 
-Highlights App::highlights(const Session& s) const {
+Highlights App::highlights(const View& view) const {
+  const Session& s = *view.session;
   Highlights out;
+  if (display_.intersections) {
+    for (Index f : view.intersecting)
+      add_highlight(s.mesh(), ElementRef{ElementKind::Face, f}, colors::kIntersecting, out);
+  }
   for (const ElementRef& ref : s.focus()) add_highlight(s.mesh(), ref, colors::kFocus, out);
   if (s.selection) add_highlight(s.mesh(), *s.selection, colors::kSelection, out);
   for (const ElementRef& ref : s.culprits()) add_highlight(s.mesh(), ref, colors::kCulprit, out);
@@ -138,7 +149,7 @@ void App::render(int framebuffer, int width, int height, bool panels) {
     const glm::mat4 view(camera_.view());
     const glm::mat4 projection(camera_.projection(double(w) / std::max(height, 1)));
     glDepthFunc(GL_LEQUAL);
-    views_[i]->renderer->draw(view, projection, display_, highlights(*views_[i]->session));
+    views_[i]->renderer->draw(view, projection, display_, highlights(*views_[i]));
   }
 }
 

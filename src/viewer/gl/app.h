@@ -96,6 +96,8 @@ class App final : public ScriptHost {
     GeometryCache cache;
     std::unique_ptr<MeshRenderer> renderer;
     ColorMap built_with = ColorMap::None;
+    std::vector<Index> intersecting;  // faces drawn in the warning colour, when shown
+    bool intersecting_stale = true;   // the mesh changed since they were found
   };
   std::unique_ptr<View> make_view(Mesh mesh);
   void update(View& view);
@@ -104,7 +106,7 @@ class App final : public ScriptHost {
   float timeline_height() const { return (display_.presentation ? 1.6f : 1.0f) * 95.0f; }
   void render_panels();
   void write_screenshot(const std::string& file, bool panels);
-  Highlights highlights(const Session& session) const;
+  Highlights highlights(const View& view) const;
   ColorSource color_source() const;
   void advance_playback(double seconds);
   int run_script_file();

@@ -4,6 +4,7 @@
 
 #include <imgui.h>
 
+#include "viewer/core/intersections.h"
 #include "viewer/gl/app.h"
 
 namespace dgp::viewer::gl {
@@ -67,6 +68,11 @@ void App::panel_display() {
   int map = int(display_.color_map);
   if (ImGui::Combo("colour (6)", &map, kMapNames, 4)) display_.color_map = ColorMap(map);
   ImGui::Checkbox("presentation (P)", &display_.presentation);
+  ImGui::Checkbox("intersections", &display_.intersections);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("faces that cross another face (away from what they share) in yellow");
+  ImGui::SameLine();
+  if (ImGui::Button("next step adding one")) seek_next_new_intersection(session());
   bool side = ui_.side_by_side;
   if (ImGui::Checkbox("student | reference side by side (7)", &side)) set_side_by_side(side);
   if (ImGui::Button("fit view (0)")) camera_.fit(bounding_box(session().mesh()));
