@@ -8,7 +8,7 @@ target_link_libraries(query_test PRIVATE dgp_query)
 # on the student's track, which on the stubs must fail every case cleanly), the student's
 # track in the release. The framework's queries
 # are the test's second opinion.
-set(queries_sources query/queries_test.cpp)
+set(queries_sources query/queries_test.cpp query/queries_intersect_test.cpp)
 if(TARGET dgp_reference)
   dgp_add_track_test(queries_test reference ${queries_sources})
   dgp_add_student_track_test(queries_test ${queries_sources})
