@@ -32,8 +32,8 @@ TEST_CASE("the table has every function of the list, in order, with its kind", "
                                                         "dissolve_edge", "extrude_face"});
   CHECK(names_of(FunctionKind::Algorithm) ==
         Names{"linear_subdivide", "catmull_clark_subdivide", "loop_subdivide"});
-  CHECK(names_of(FunctionKind::Query).size() == 5);
-  CHECK(assignment_functions().size() == 15);
+  CHECK(names_of(FunctionKind::Query).size() == 8);  // A6 §2-§6 and §7.1-§7.3
+  CHECK(assignment_functions().size() == 18);
   CHECK(assignment_functions().front().name == "flip_edge");
 }
 

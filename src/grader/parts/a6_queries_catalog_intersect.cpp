@@ -225,7 +225,7 @@ void add_self_tests(std::vector<TestCase>& tests) {
       "A6x.self.timing_ratio",
       "self_intersections_bvh is 10 times as fast as self_intersections_naive (1280 faces)",
       K::Easy, 2, pushed_sphere(3, 2), asking({QueryKind::SelfNaive})));
-  timing.timeout_seconds = 60;
+  timing.timeout_seconds = 30;
   query_spec(timing).min_speedup = 10;
   tests.push_back(std::move(timing));
 }
