@@ -13,10 +13,11 @@
 #include "queries_common.h"
 
 namespace dgp::reference {
-namespace {
 
 using glm::dvec2;
 using glm::dvec3;
+
+namespace {
 
 int sign(double x) { return (x > 0) - (x < 0); }
 

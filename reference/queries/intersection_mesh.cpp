@@ -12,9 +12,10 @@
 #include "queries_common.h"
 
 namespace dgp::reference {
-namespace {
 
 using glm::dvec3;
+
+namespace {
 
 // A face's corners and their vertex indices, in the same order.
 struct Corners {
