@@ -38,8 +38,10 @@ std::optional<TriangleHit> ray_triangle_intersect([[maybe_unused]] const glm::dv
 }
 
 // Extra credit: whether closed triangles (p0, p1, p2) and (q0, q1, q2) share a point.
-bool triangles_intersect([[maybe_unused]] const glm::dvec3& p0, [[maybe_unused]] const glm::dvec3& p1,
-                         [[maybe_unused]] const glm::dvec3& p2, [[maybe_unused]] const glm::dvec3& q0,
+bool triangles_intersect([[maybe_unused]] const glm::dvec3& p0,
+                         [[maybe_unused]] const glm::dvec3& p1,
+                         [[maybe_unused]] const glm::dvec3& p2,
+                         [[maybe_unused]] const glm::dvec3& q0,
                          [[maybe_unused]] const glm::dvec3& q1,
                          [[maybe_unused]] const glm::dvec3& q2) {
   throw NotImplemented("triangles_intersect", "A6 §7.1");

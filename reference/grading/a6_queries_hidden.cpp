@@ -29,9 +29,10 @@ void add_intersection_hidden_tests(std::vector<TestCase>& tests) {
       }));
   scene_test.assignment = "A6x";
   tests.push_back(scene_test);
-  TestCase lattice_test = hidden(query_test(
-      "A6x.triangles.lattice", "triangles_intersect: 500 pairs of triangles of the lattice {0,1,2}^3",
-      TestKind::Boundary, 1, fixed(single_triangle), lattice_pairs(500, 2)));
+  TestCase lattice_test =
+      hidden(query_test("A6x.triangles.lattice",
+                        "triangles_intersect: 500 pairs of triangles of the lattice {0,1,2}^3",
+                        TestKind::Boundary, 1, fixed(single_triangle), lattice_pairs(500, 2)));
   lattice_test.assignment = "A6x";
   tests.push_back(lattice_test);
 }

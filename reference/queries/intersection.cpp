@@ -55,8 +55,7 @@ dvec2 drop(const dvec3& p, int axis) {
 bool segments_meet(const dvec3& p, const dvec3& q, const dvec3& a, const dvec3& b) {
   if (orient3d(p, q, a, b) != 0) return false;
   for (int axis = 0; axis < 3; ++axis)
-    if (!segments_meet_2d(drop(p, axis), drop(q, axis), drop(a, axis), drop(b, axis)))
-      return false;
+    if (!segments_meet_2d(drop(p, axis), drop(q, axis), drop(a, axis), drop(b, axis))) return false;
   return true;
 }
 

@@ -68,7 +68,7 @@ bool faces_intersect(const Corners& s, const Corners& t) {
     return triangles_intersect(degenerate[0], degenerate[1], degenerate[1], q[0], q[1], q[2]) ||
            triangles_intersect(other[0], other[1], other[1], p[0], p[1], p[2]);
   }
-  const int k = in_s[0] < 0 ? 0 : in_s[1] < 0 ? 1 : 2;  // t's corner off the shared edge
+  const int k = in_s[0] < 0 ? 0 : in_s[1] < 0 ? 1 : 2;      // t's corner off the shared edge
   const int j = 3 - in_s[(k + 1) % 3] - in_s[(k + 2) % 3];  // s's corner off it
   return folded_onto(q[(k + 1) % 3], q[(k + 2) % 3], p[j], q[k]);
 }
@@ -98,7 +98,8 @@ std::vector<FacePair> self_intersections_naive(const Mesh& mesh) {
   std::vector<FacePair> pairs;
   for (std::size_t i = 0; i < faces.size(); ++i)
     for (std::size_t j = i + 1; j < faces.size(); ++j)
-      if (faces_intersect(corners[faces[i]], corners[faces[j]])) add_pair(pairs, faces[i], faces[j]);
+      if (faces_intersect(corners[faces[i]], corners[faces[j]]))
+        add_pair(pairs, faces[i], faces[j]);
   std::sort(pairs.begin(), pairs.end());
   return pairs;
 }

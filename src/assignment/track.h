@@ -33,7 +33,7 @@
   X(ClosestPointOnMesh, closest_point_on_mesh, Query, "A6 §3")          \
   X(BuildBvh, build_bvh, Query, "A6 §4")                                \
   X(ClosestPointBvh, closest_point_bvh, Query, "A6 §5")                 \
-  X(RayTriangleIntersect, ray_triangle_intersect, Query, "A6 §6")        \
+  X(RayTriangleIntersect, ray_triangle_intersect, Query, "A6 §6")       \
   X(TrianglesIntersect, triangles_intersect, Query, "A6 §7.1")          \
   X(SelfIntersectionsNaive, self_intersections_naive, Query, "A6 §7.2") \
   X(SelfIntersectionsBvh, self_intersections_bvh, Query, "A6 §7.3")

@@ -303,12 +303,13 @@ TEST_CASE("pixels: intersecting faces in the warning colour, and the step that m
   // Random flips on a grid: one flips an edge whose quad is not convex, folding two faces
   // onto their neighbours (handout A6 §7). The search finds that step from the start.
   const ScratchDir dir;
-  REQUIRE(run_view(dir, kGrid + "run random_local_operations count=300 seed=3 track=reference\n"
-                                "wait\nexpect_status finished\nseek 0\n"
-                                "next_intersection\nexpect_message introduces an intersection\n"
-                                "screenshot hidden.png\nset intersections on\nscreenshot shown.png\n"
-                                "step -1\nexpect_intersections 0\nscreenshot before.png\n"
-                                "end\nseek 0\nexpect_intersections 0\n") == 0);
+  REQUIRE(run_view(dir, kGrid +
+                            "run random_local_operations count=300 seed=3 track=reference\n"
+                            "wait\nexpect_status finished\nseek 0\n"
+                            "next_intersection\nexpect_message introduces an intersection\n"
+                            "screenshot hidden.png\nset intersections on\nscreenshot shown.png\n"
+                            "step -1\nexpect_intersections 0\nscreenshot before.png\n"
+                            "end\nseek 0\nexpect_intersections 0\n") == 0);
   constexpr unsigned char kYellow[] = {255, 215, 0};  // colors::kIntersecting
   CHECK(load(dir / "hidden.png").count(kYellow[0], kYellow[1], kYellow[2]) == 0);
   CHECK(load(dir / "shown.png").count(kYellow[0], kYellow[1], kYellow[2]) > 300);
@@ -319,5 +320,6 @@ TEST_CASE("pixels: no later step introduces an intersection", "[viewer][intersec
   const ScratchDir dir;
   REQUIRE(run_view(dir, kGrid + "run random_local_operations count=10 seed=3 track=reference\n"
                                 "wait\nseek 2\nnext_intersection\nexpect_cursor 2\n"
-                                "expect_message no step after 2 introduces an intersection\n") == 0);
+                                "expect_message no step after 2 introduces an intersection\n") ==
+          0);
 }

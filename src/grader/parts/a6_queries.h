@@ -32,7 +32,17 @@ struct TestCase;
 // self_intersections_naive(input); SelfBvh: self_intersections_bvh(input, bvh) with the
 // runner's one build_bvh(input).
 // Nothing is timed here: the judge times whole runs from outside (timing.h).
-enum class QueryKind { Triangle, Mesh, Bvh, BuildBvh, Ray, BadInput, TrianglePair, SelfNaive, SelfBvh };
+enum class QueryKind {
+  Triangle,
+  Mesh,
+  Bvh,
+  BuildBvh,
+  Ray,
+  BadInput,
+  TrianglePair,
+  SelfNaive,
+  SelfBvh
+};
 const char* to_string(QueryKind kind);  // "triangle", "mesh", ...
 struct QueryItem {
   QueryKind kind = QueryKind::Triangle;

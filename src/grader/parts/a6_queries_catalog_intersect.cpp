@@ -95,10 +95,10 @@ QueryItem degenerate_pair(Rng& rng, std::size_t k) {
   const dvec3 a = lattice(rng, 2, 2), b = lattice(rng, 2, 2);
   dvec3 c = a;
   switch (k % 4) {
-    case 0: c = (a + b) / 2.0; break;    // collinear, c between
-    case 1: c = 2.0 * b - a; break;      // collinear, c beyond b
-    case 2: c = b; break;                // repeated corner
-    default: break;                      // a single point (b too)
+    case 0: c = (a + b) / 2.0; break;  // collinear, c between
+    case 1: c = 2.0 * b - a; break;    // collinear, c beyond b
+    case 2: c = b; break;              // repeated corner
+    default: break;                    // a single point (b too)
   }
   const dvec3 p1 = k % 4 == 3 ? a : b;
   if (k % 3 == 0) {
@@ -136,7 +136,7 @@ MeshMaker pushed_sphere(int levels, std::size_t count) {
 // vertex; two tetrahedra through each other.
 Mesh hand_cases() {
   PolygonSoup soup;
-  soup.positions = {{0, 0, 0}, {4, 0, 0}, {2, 4, 0}, {2, 2, 0},                   // folded
+  soup.positions = {{0, 0, 0},  {4, 0, 0},  {2, 4, 0},  {2, 2, 0},                // folded
                     {10, 0, 0}, {14, 0, 0}, {10, 4, 0}, {11, 1, 4}, {11, 1, -4},  // fan
                     {20, 0, 0}, {24, 0, 0}, {20, 4, 0}, {20, 0, 4},               // tetrahedron
                     {21, 1, 1}, {25, 1, 1}, {21, 5, 1}, {21, 1, 5}};              // through it
@@ -161,7 +161,8 @@ Mesh fanned(const Mesh& mesh) {
   soup.positions = polygons.positions;
   for (std::size_t f = 0; f < polygons.n_faces(); ++f) {
     const auto face = polygons.face(f);
-    for (std::size_t k = 1; k + 1 < face.size(); ++k) soup.add_face({face[0], face[k], face[k + 1]});
+    for (std::size_t k = 1; k + 1 < face.size(); ++k)
+      soup.add_face({face[0], face[k], face[k + 1]});
   }
   return mesh_from_soup(soup);
 }
@@ -183,43 +184,44 @@ TestCase extra(TestCase test) {
 }
 
 void add_pair_tests(std::vector<TestCase>& tests) {
-  tests.push_back(extra(query_test("A6x.triangles.random",
-                                   "triangles_intersect: 300 pairs of random triangles", K::Random,
-                                   2, fixed(single_triangle), pairs(300, random_pair))));
+  tests.push_back(
+      extra(query_test("A6x.triangles.random", "triangles_intersect: 300 pairs of random triangles",
+                       K::Random, 2, fixed(single_triangle), pairs(300, random_pair))));
   tests.push_back(extra(query_test(
       "A6x.triangles.coplanar",
       "triangles_intersect: coplanar lattice triangles (overlapping, inside, touching, apart)",
       K::Boundary, 2, fixed(single_triangle), pairs(300, coplanar_pair))));
+  tests.push_back(
+      extra(query_test("A6x.triangles.touching",
+                       "triangles_intersect: touching at a corner or along a side, and 2^-20 apart",
+                       K::Boundary, 2, fixed(single_triangle), pairs(300, touching_pair))));
+  tests.push_back(extra(
+      query_test("A6x.triangles.degenerate",
+                 "triangles_intersect: zero-area triangles (collinear, repeated corners, a point)",
+                 K::Boundary, 1, fixed(single_triangle), pairs(300, degenerate_pair))));
   tests.push_back(extra(query_test(
-      "A6x.triangles.touching",
-      "triangles_intersect: touching at a corner or along a side, and 2^-20 apart", K::Boundary, 2,
-      fixed(single_triangle), pairs(300, touching_pair))));
-  tests.push_back(extra(query_test(
-      "A6x.triangles.degenerate",
-      "triangles_intersect: zero-area triangles (collinear, repeated corners, a point)",
-      K::Boundary, 1, fixed(single_triangle), pairs(300, degenerate_pair))));
-  tests.push_back(extra(query_test("A6x.triangles.slivers",
-                                   "triangles_intersect: slivers pierced inside or just missed",
-                                   K::Boundary, 1, fixed(single_triangle), pairs(100, sliver_pair))));
+      "A6x.triangles.slivers", "triangles_intersect: slivers pierced inside or just missed",
+      K::Boundary, 1, fixed(single_triangle), pairs(100, sliver_pair))));
 }
 
 void add_self_tests(std::vector<TestCase>& tests) {
   tests.push_back(extra(query_test(
       "A6x.self.naive", "self_intersections_naive: an icosphere with 2 vertices pushed through",
       K::Random, 2, pushed_sphere(2, 2), asking({QueryKind::SelfNaive}))));
-  tests.push_back(extra(query_test(
-      "A6x.self.hand_cases",
-      "self_intersections_naive and _bvh: faces folded flat, a fan crossing itself, two "
-      "tetrahedra",
-      K::Boundary, 1, fixed(hand_cases),
-      asking({QueryKind::SelfNaive, QueryKind::BuildBvh, QueryKind::SelfBvh}))));
+  tests.push_back(extra(
+      query_test("A6x.self.hand_cases",
+                 "self_intersections_naive and _bvh: faces folded flat, a fan crossing itself, two "
+                 "tetrahedra",
+                 K::Boundary, 1, fixed(hand_cases),
+                 asking({QueryKind::SelfNaive, QueryKind::BuildBvh, QueryKind::SelfBvh}))));
   tests.push_back(extra(query_test(
       "A6x.self.none", "self_intersections_naive and _bvh: a torus has no intersecting pairs",
       K::Easy, 1, fixed([] { return fanned(torus(24, 12)); }),
       asking({QueryKind::SelfNaive, QueryKind::BuildBvh, QueryKind::SelfBvh}))));
   tests.push_back(extra(query_test(
-      "A6x.self.bvh", "self_intersections_bvh: an icosphere of 1280 faces, 3 vertices pushed through",
-      K::Random, 2, pushed_sphere(3, 3), asking({QueryKind::BuildBvh, QueryKind::SelfBvh}))));
+      "A6x.self.bvh",
+      "self_intersections_bvh: an icosphere of 1280 faces, 3 vertices pushed through", K::Random, 2,
+      pushed_sphere(3, 3), asking({QueryKind::BuildBvh, QueryKind::SelfBvh}))));
   // Timed by the judge from outside (timing.h), like A6.bvh.timing_ratio.
   TestCase timing = extra(query_test(
       "A6x.self.timing_ratio",

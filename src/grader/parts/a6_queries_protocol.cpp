@@ -14,9 +14,9 @@ namespace {
 
 using nlohmann::json;
 
-constexpr std::array<const char*, 9> kKinds = {
-    "triangle", "mesh", "bvh", "build_bvh", "ray", "bad_input", "triangle_pair", "self_naive",
-    "self_bvh"};
+constexpr std::array<const char*, 9> kKinds = {"triangle",      "mesh",       "bvh",
+                                               "build_bvh",     "ray",        "bad_input",
+                                               "triangle_pair", "self_naive", "self_bvh"};
 constexpr std::size_t kMaxNodes = std::size_t{4} << 20;
 
 std::string format(const glm::dvec3& p) {

@@ -82,8 +82,7 @@ Verdict run_and_judge_speedup(const TestCase& test, const fs::path& runner,
   const QueryKind naive_kind = naive.queries.front().kind;
   return {false, "too slow",
           std::string(function_of(through_bvh(naive_kind))) + " was " + number(ratio) +
-              " times as fast as " + function_of(naive_kind) +
-              " per query, expected at least " +
+              " times as fast as " + function_of(naive_kind) + " per query, expected at least " +
               number(spec.min_speedup) +
               " (CPU time measured by the judge: " + std::to_string(naive.queries.size()) +
               " naive queries " + seconds(cost[0] * static_cast<double>(naive.queries.size())) +

@@ -19,9 +19,9 @@ struct DisplayOptions {
   ColorMap color_map = ColorMap::None;
   bool wireframe = true;
   bool vertices = false;
-  bool arrows = false;        // halfedge arrows inside their faces
-  bool boundary = true;       // boundary loops highlighted
-  bool presentation = false;  // large fonts, high contrast, key legend
+  bool arrows = false;         // halfedge arrows inside their faces
+  bool boundary = true;        // boundary loops highlighted
+  bool presentation = false;   // large fonts, high contrast, key legend
   bool intersections = false;  // faces crossing another face in the warning colour
 };
 
@@ -42,9 +42,9 @@ inline constexpr Rgba kWire{40, 40, 48, 255};
 inline constexpr Rgba kArrow{20, 90, 40, 255};
 inline constexpr Rgba kBoundary{30, 110, 255, 255};
 inline constexpr Rgba kVertex{25, 25, 30, 255};
-inline constexpr Rgba kSelection{255, 150, 0, 255};  // orange
-inline constexpr Rgba kFocus{255, 0, 255, 255};      // magenta: the current step's elements
-inline constexpr Rgba kCulprit{255, 0, 0, 255};      // red: what broke an invariant
+inline constexpr Rgba kSelection{255, 150, 0, 255};     // orange
+inline constexpr Rgba kFocus{255, 0, 255, 255};         // magenta: the current step's elements
+inline constexpr Rgba kCulprit{255, 0, 0, 255};         // red: what broke an invariant
 inline constexpr Rgba kIntersecting{255, 215, 0, 255};  // yellow: faces crossing another
 inline constexpr Rgba kBackground{255, 255, 255, 255};
 inline constexpr Rgba kPresentationBackground{0, 0, 0, 255};

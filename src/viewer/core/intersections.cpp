@@ -44,8 +44,8 @@ std::optional<std::size_t> seek_next_new_intersection(Session& session) {
   for (std::size_t k = start + 1; k <= session.steps(); ++k) {
     session.seek(k);
     PairSet now = pair_set(session.mesh());
-    const auto fresh = std::find_if(now.begin(), now.end(),
-                                    [&](const auto& pair) { return !before.count(pair); });
+    const auto fresh =
+        std::find_if(now.begin(), now.end(), [&](const auto& pair) { return !before.count(pair); });
     if (fresh != now.end()) {
       session.say(MessageLevel::Warning,
                   "step " + std::to_string(k) + " introduces an intersection: faces f" +
@@ -56,8 +56,8 @@ std::optional<std::size_t> seek_next_new_intersection(Session& session) {
     before = std::move(now);
   }
   session.seek(start);
-  session.say(MessageLevel::Info, "no step after " + std::to_string(start) +
-                                      " introduces an intersection");
+  session.say(MessageLevel::Info,
+              "no step after " + std::to_string(start) + " introduces an intersection");
   return std::nullopt;
 }
 

@@ -77,9 +77,8 @@ TEST_CASE("A6x catalog: extra credit ids, points and visibility", "[grader][A6]"
 TEST_CASE("A6x catalog: the triangle tests ask for both answers", "[grader][A6][catalog]") {
   // Each test's share of intersecting pairs, by the framework's exact test: neither answer
   // may win by always being given.
-  for (const char* id : {"A6x.triangles.random", "A6x.triangles.coplanar",
-                         "A6x.triangles.touching", "A6x.triangles.degenerate",
-                         "A6x.triangles.slivers"}) {
+  for (const char* id : {"A6x.triangles.random", "A6x.triangles.coplanar", "A6x.triangles.touching",
+                         "A6x.triangles.degenerate", "A6x.triangles.slivers"}) {
     const Answered a = answered(id);
     std::size_t meeting = 0;
     for (const QueryItem& q : a.items) meeting += framework_says(q);
@@ -107,7 +106,8 @@ TEST_CASE("A6x catalog: the self-intersection meshes", "[grader][A6][catalog]") 
   }
   // By hand: faces 0-1 folded flat, 2-4 a fan whose faces 2 and 4 cross at their shared
   // vertex, 5-12 two tetrahedra through each other; nothing across the three.
-  const auto pairs = query::self_intersections(make_input(select_tests("A6x.self.hand_cases").at(0)));
+  const auto pairs =
+      query::self_intersections(make_input(select_tests("A6x.self.hand_cases").at(0)));
   auto has = [&](Index f, Index g) {
     return std::any_of(pairs.begin(), pairs.end(),
                        [&](const query::FacePair& p) { return p.a == f && p.b == g; });
@@ -156,7 +156,8 @@ TEST_CASE("A6x judge: each kind of wrong answer is caught", "[grader][A6][judge]
   }
   Answered a = answered("A6x.self.hand_cases");
   REQUIRE(judged(a).passed);
-  std::vector<std::array<Index, 2>>& pairs = a.result.answers[first_of(a, QueryKind::SelfBvh)].pairs;
+  std::vector<std::array<Index, 2>>& pairs =
+      a.result.answers[first_of(a, QueryKind::SelfBvh)].pairs;
   REQUIRE(pairs.size() >= 2);
   auto problem = [&] {
     const Verdict verdict = judged(a);
@@ -183,7 +184,8 @@ TEST_CASE("A6x judge: each kind of wrong answer is caught", "[grader][A6][judge]
   }
 }
 
-TEST_CASE("A6x timing: the judge times naive and BVH self-intersection runs", "[grader][A6][grade]") {
+TEST_CASE("A6x timing: the judge times naive and BVH self-intersection runs",
+          "[grader][A6][grade]") {
   TestCase strict = select_tests("A6x.self.timing_ratio").at(0);
   strict.id = "T6x.self.timing_unreachable";
   strict.assignment = "T6x";
@@ -196,8 +198,7 @@ TEST_CASE("A6x timing: the judge times naive and BVH self-intersection runs", "[
   REQUIRE(report.tests.size() == 1);
   INFO(report.tests[0].output);
   CHECK(report.tests[0].reason == "too slow");
-  CHECK(report.tests[0].output.find(
-            "self_intersections_bvh was ") != std::string::npos);
+  CHECK(report.tests[0].output.find("self_intersections_bvh was ") != std::string::npos);
   CHECK(report.tests[0].output.find(
             " times as fast as self_intersections_naive per query, expected at least") !=
         std::string::npos);
