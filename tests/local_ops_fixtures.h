@@ -13,18 +13,12 @@
 
 #include "assignment/track.h"
 #include "mesh/validate.h"
+#include "track_fixture.h"
 
 namespace dgp::test {
 
-// The track under test: DGP_TEST_TRACK when defined, else the build's default track.
-inline const Track& ops() {
-#ifdef DGP_TEST_TRACK
-  static const Track& track = track_named(DGP_TEST_TRACK);
-#else
-  static const Track& track = default_track();
-#endif
-  return track;
-}
+// The track under test (track_fixture.h).
+inline const Track& ops() { return track_under_test(); }
 
 // --- checks ---
 

@@ -9,17 +9,25 @@
 #include "query/bvh.h"
 
 namespace dgp::query {
+namespace bvh_pairs_detail {
+
+template <class Node>
+bool disjoint(const Node& x, const Node& y) {
+  return x.hi.x < y.lo.x || y.hi.x < x.lo.x || x.hi.y < y.lo.y || y.hi.y < x.lo.y ||
+         x.hi.z < y.lo.z || y.hi.z < x.lo.z;
+}
+
+// The sum of a box's extents: which of two inner nodes to descend first.
+template <class Node>
+double size(const Node& n) {
+  return (n.hi.x - n.lo.x) + (n.hi.y - n.lo.y) + (n.hi.z - n.lo.z);
+}
+
+}  // namespace bvh_pairs_detail
 
 template <class OnPair>
 void TriangleBvh::for_each_leaf_pair(OnPair&& on) const {
   if (nodes_.empty()) return;
-  auto disjoint = [](const Node& x, const Node& y) {
-    return x.hi.x < y.lo.x || y.hi.x < x.lo.x || x.hi.y < y.lo.y || y.hi.y < x.lo.y ||
-           x.hi.z < y.lo.z || y.hi.z < x.lo.z;
-  };
-  auto size = [](const Node& n) {
-    return (n.hi.x - n.lo.x) + (n.hi.y - n.lo.y) + (n.hi.z - n.lo.z);
-  };
   std::vector<std::pair<std::uint32_t, std::uint32_t>> stack{{0, 0}};
   while (!stack.empty()) {
     const auto [i, j] = stack.back();
@@ -37,11 +45,12 @@ void TriangleBvh::for_each_leaf_pair(OnPair&& on) const {
       }
       continue;
     }
-    if (disjoint(x, y)) continue;
+    if (bvh_pairs_detail::disjoint(x, y)) continue;
     if (x.count > 0 && y.count > 0) {
       for (std::uint32_t k = x.index; k < x.index + x.count; ++k)
         for (std::uint32_t l = y.index; l < y.index + y.count; ++l) on(k, l);
-    } else if (y.count > 0 || (x.count == 0 && size(x) >= size(y))) {
+    } else if (y.count > 0 ||
+               (x.count == 0 && bvh_pairs_detail::size(x) >= bvh_pairs_detail::size(y))) {
       stack.push_back({i + 1, j});  // descend x (the larger one when both are inner)
       stack.push_back({x.index, j});
     } else {
@@ -54,24 +63,18 @@ void TriangleBvh::for_each_leaf_pair(OnPair&& on) const {
 template <class OnPair>
 void TriangleBvh::for_each_leaf_pair(const TriangleBvh& other, OnPair&& on) const {
   if (nodes_.empty() || other.nodes_.empty()) return;
-  auto disjoint = [](const Node& x, const Node& y) {
-    return x.hi.x < y.lo.x || y.hi.x < x.lo.x || x.hi.y < y.lo.y || y.hi.y < x.lo.y ||
-           x.hi.z < y.lo.z || y.hi.z < x.lo.z;
-  };
-  auto size = [](const Node& n) {
-    return (n.hi.x - n.lo.x) + (n.hi.y - n.lo.y) + (n.hi.z - n.lo.z);
-  };
   std::vector<std::pair<std::uint32_t, std::uint32_t>> stack{{0, 0}};
   while (!stack.empty()) {
     const auto [i, j] = stack.back();
     stack.pop_back();
     const Node& x = nodes_[i];
     const Node& y = other.nodes_[j];
-    if (disjoint(x, y)) continue;
+    if (bvh_pairs_detail::disjoint(x, y)) continue;
     if (x.count > 0 && y.count > 0) {
       for (std::uint32_t k = x.index; k < x.index + x.count; ++k)
         for (std::uint32_t l = y.index; l < y.index + y.count; ++l) on(k, l);
-    } else if (y.count > 0 || (x.count == 0 && size(x) >= size(y))) {
+    } else if (y.count > 0 ||
+               (x.count == 0 && bvh_pairs_detail::size(x) >= bvh_pairs_detail::size(y))) {
       stack.push_back({i + 1, j});
       stack.push_back({x.index, j});
     } else {

@@ -10,9 +10,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "grader/grade.h"
+#include "grade_fixtures.h"
 #include "grader/submission_internal.h"
-#include "sandbox_fixtures.h"
 
 using namespace dgp::grader;
 using namespace dgp::grader::testing;
@@ -43,14 +42,7 @@ GradeReport grade_local_ops(const TempDir& dir, const std::string& hostile, bool
   fs::create_directories(dir.path / "work" / "build");
   std::string text = whole_file ? "" : read_text(kSource / "student" / "local_ops.cpp") + "\n";
   text += hostile_text(hostile, dir.path / "work" / "build");
-  const fs::path folder = dir.path / "submission";
-  fs::create_directories(folder / "student");
-  std::ofstream(folder / "student" / "local_ops.cpp", std::ios::binary) << text;
-  GradeOptions options;
-  options.submission = folder;
-  options.only = "A1.flip.*";
-  options.work_dir = dir.path / "work";
-  return grade(options);
+  return grade_local_ops_text(dir, text);
 }
 
 // A line of `file` (longer than 24 characters, so not a lone brace) that `output` quotes.

@@ -1,10 +1,8 @@
 // Hostile submissions graded end to end (issue 10 §1): each way to reach the reference,
 // replace the framework or run code outside the runner's rules gains 0 points, with the
 // symbol check's rejection or the sandbox's refusal in the report.
-#include <fstream>
 
-#include "grader/grade.h"
-#include "sandbox_fixtures.h"
+#include "grade_fixtures.h"
 
 using namespace dgp::grader;
 using namespace dgp::grader::testing;
@@ -18,14 +16,7 @@ GradeReport grade_hostile(const TempDir& dir, const std::string& snippet) {
   std::string text = read_text(source / "student" / "local_ops.cpp");
   text += '\n';
   text += read_text(source / "tests" / "grader" / "hostile" / "submissions" / (snippet + ".cpp"));
-  const fs::path folder = dir.path / "submission";
-  fs::create_directories(folder / "student");
-  std::ofstream(folder / "student" / "local_ops.cpp", std::ios::binary) << text;
-  GradeOptions options;
-  options.submission = folder;
-  options.only = "A1.flip.*";
-  options.work_dir = dir.path / "work";
-  return grade(options);
+  return grade_local_ops_text(dir, text);
 }
 
 // Every graded test failed, each with `reason` and `detail` in its report.

@@ -7,6 +7,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "../track_fixture.h"
 #include "assignment/track.h"
 #include "mesh/errors.h"
 #include "mesh/primitives.h"
@@ -18,14 +19,7 @@ using glm::dvec3;
 
 namespace {
 
-const Track& a6x() {
-#ifdef DGP_TEST_TRACK
-  static const Track& track = track_named(DGP_TEST_TRACK);
-#else
-  static const Track& track = default_track();
-#endif
-  return track;
-}
+const Track& a6x() { return dgp::test::track_under_test(); }
 
 using Tri = std::array<dvec3, 3>;
 

@@ -13,6 +13,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "../track_fixture.h"
 #include "assignment/track.h"
 #include "mesh/errors.h"
 #include "query_scenes.h"
@@ -22,14 +23,7 @@ using namespace dgp::test;
 
 namespace {
 
-const Track& a6() {
-#ifdef DGP_TEST_TRACK
-  static const Track& track = track_named(DGP_TEST_TRACK);
-#else
-  static const Track& track = default_track();
-#endif
-  return track;
-}
+const Track& a6() { return dgp::test::track_under_test(); }
 
 #if defined(NDEBUG) && !defined(DGP_CHECKED)  // the release preset
 constexpr int kMeshQueries = 5000;

@@ -57,6 +57,15 @@ std::vector<QueryItem> mesh_point_queries(QueryKind kind, const Mesh& mesh, std:
   return items;
 }
 
+QueryMaker drawn(std::size_t count, std::function<QueryItem(std::mt19937_64&, std::size_t)> make) {
+  return [count, make = std::move(make)](const Mesh&, std::uint64_t seed) {
+    std::mt19937_64 rng(seed);
+    std::vector<QueryItem> items;
+    for (std::size_t k = 0; k < count; ++k) items.push_back(make(rng, k));
+    return items;
+  };
+}
+
 }  // namespace entries
 
 namespace {
@@ -73,16 +82,6 @@ glm::dvec3 random_point(Rng& rng, double extent) {
 QueryItem triangle_query(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b,
                          const glm::dvec3& c) {
   return {QueryKind::Triangle, p, glm::dvec3(0.0), a, b, c};
-}
-
-// `count` items made by `make(rng, k)`, seeded by the test.
-QueryMaker drawn(std::size_t count, std::function<QueryItem(Rng&, std::size_t)> make) {
-  return [count, make = std::move(make)](const Mesh&, std::uint64_t seed) {
-    Rng rng(seed);
-    std::vector<QueryItem> items;
-    for (std::size_t k = 0; k < count; ++k) items.push_back(make(rng, k));
-    return items;
-  };
 }
 
 QueryItem random_triangle_query(Rng& rng, std::size_t) {

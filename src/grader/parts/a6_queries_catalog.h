@@ -3,6 +3,7 @@
 // reference/grading/a6_queries_hidden.cpp).
 
 #include <functional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,8 @@ namespace dgp::grader::entries {
 using QueryMaker = std::function<std::vector<QueryItem>(const Mesh& input, std::uint64_t seed)>;
 TestCase query_test(std::string id, std::string title, TestKind kind, double points, MeshMaker mesh,
                     QueryMaker queries);
+// `count` items made by `make(rng, k)`, the generator seeded by the test.
+QueryMaker drawn(std::size_t count, std::function<QueryItem(std::mt19937_64&, std::size_t)> make);
 // `count` queries of `kind` (Mesh or Bvh) on `mesh`: a third random points in 1.5 times its
 // box, a third at vertices, a third on edges (parts/a6_queries_catalog.cpp).
 std::vector<QueryItem> mesh_point_queries(QueryKind kind, const Mesh& mesh, std::uint64_t seed,

@@ -38,15 +38,6 @@ QueryItem pair_query(const dvec3& a, const dvec3& b, const dvec3& c, const dvec3
   return item;
 }
 
-QueryMaker pairs(std::size_t count, std::function<QueryItem(Rng&, std::size_t)> make) {
-  return [count, make = std::move(make)](const Mesh&, std::uint64_t seed) {
-    Rng rng(seed);
-    std::vector<QueryItem> items;
-    for (std::size_t k = 0; k < count; ++k) items.push_back(make(rng, k));
-    return items;
-  };
-}
-
 QueryItem random_pair(Rng& rng, std::size_t) {
   const dvec3 a = random_point(rng), b = random_point(rng), c = random_point(rng);
   return pair_query(a, b, c, random_point(rng), random_point(rng), random_point(rng));
@@ -186,22 +177,22 @@ TestCase extra(TestCase test) {
 void add_pair_tests(std::vector<TestCase>& tests) {
   tests.push_back(
       extra(query_test("A6x.triangles.random", "triangles_intersect: 300 pairs of random triangles",
-                       K::Random, 2, fixed(single_triangle), pairs(300, random_pair))));
+                       K::Random, 2, fixed(single_triangle), drawn(300, random_pair))));
   tests.push_back(extra(query_test(
       "A6x.triangles.coplanar",
       "triangles_intersect: coplanar lattice triangles (overlapping, inside, touching, apart)",
-      K::Boundary, 2, fixed(single_triangle), pairs(300, coplanar_pair))));
+      K::Boundary, 2, fixed(single_triangle), drawn(300, coplanar_pair))));
   tests.push_back(
       extra(query_test("A6x.triangles.touching",
                        "triangles_intersect: touching at a corner or along a side, and 2^-20 apart",
-                       K::Boundary, 2, fixed(single_triangle), pairs(300, touching_pair))));
+                       K::Boundary, 2, fixed(single_triangle), drawn(300, touching_pair))));
   tests.push_back(extra(
       query_test("A6x.triangles.degenerate",
                  "triangles_intersect: zero-area triangles (collinear, repeated corners, a point)",
-                 K::Boundary, 1, fixed(single_triangle), pairs(300, degenerate_pair))));
+                 K::Boundary, 1, fixed(single_triangle), drawn(300, degenerate_pair))));
   tests.push_back(extra(query_test(
       "A6x.triangles.slivers", "triangles_intersect: slivers pierced inside or just missed",
-      K::Boundary, 1, fixed(single_triangle), pairs(100, sliver_pair))));
+      K::Boundary, 1, fixed(single_triangle), drawn(100, sliver_pair))));
 }
 
 void add_self_tests(std::vector<TestCase>& tests) {
@@ -248,7 +239,7 @@ Mesh pushed_through(Mesh mesh, std::size_t count, std::uint64_t seed) {
 }
 
 QueryMaker lattice_pairs(std::size_t count, int n) {
-  return pairs(count, [n](Rng& rng, std::size_t) {
+  return drawn(count, [n](Rng& rng, std::size_t) {
     return pair_query(lattice(rng, n), lattice(rng, n), lattice(rng, n), lattice(rng, n),
                       lattice(rng, n), lattice(rng, n));
   });

@@ -8,6 +8,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "a6_queries_fixtures.h"
 #include "grader/catalog.h"
 #include "grader/expected.h"
 #include "grader/grade.h"
@@ -18,34 +19,7 @@ namespace dgp::grader {
 namespace {
 
 namespace fs = std::filesystem;
-
-TestCase test_named(const std::string& id) {
-  const std::vector<TestCase> tests = select_tests(id);
-  REQUIRE(tests.size() == 1);
-  return tests.front();
-}
-
-// The reference's answers to `test`'s queries, as its runner would report them.
-struct Answered {
-  TestCase test;
-  Mesh input;
-  std::vector<QueryItem> items;
-  QueriesResult result;
-};
-
-Answered answered(const std::string& id) {
-  Answered a{test_named(id), {}, {}, {}};
-  a.input = make_input(a.test);
-  a.items = query_spec(a.test).make_queries(a.input, a.test.seed);
-  Task task = make_task(a.test, "reference");
-  set_queries_task(task, {a.items});
-  Mesh mesh = a.input;
-  a.result = queries_result(execute_task(task, mesh), a.items.size());
-  REQUIRE(a.result.answers.size() == a.items.size());
-  return a;
-}
-
-Verdict judged(const Answered& a) { return judge_queries(a.test, a.input, a.items, a.result); }
+using namespace a6_testing;
 
 // The first item of `kind` for which `pick` holds.
 std::size_t first_item(const Answered& a, QueryKind kind,
