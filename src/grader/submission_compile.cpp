@@ -128,13 +128,24 @@ std::string refusal(const std::string& name, const std::vector<std::string>& fil
 
 // Why the compiler stopped ("x.cpp:3:10: fatal error: y.h: No such file or directory"),
 // without the diagnostics before it: with no list of the files it read, they could quote any.
+// The compiler's own messages about its command line ("cc1plus: error: DIR: Permission
+// denied") name only the recipe's directories, and say why an honest file failed too.
 std::string fatal_lines(const std::string& output) {
   std::istringstream in(output);
   std::string line, kept;
+  bool unreadable_dir = false;
   for (int count = 0; std::getline(in, line) && count < 5;) {
-    if (line.find(": fatal error: ") == std::string::npos) continue;
+    const bool about_command_line = line.rfind("cc1plus: ", 0) == 0;
+    if (line.find(": fatal error: ") == std::string::npos && !about_command_line) continue;
+    if (about_command_line && line.find(": Permission denied") != std::string::npos)
+      unreadable_dir = true;
     kept += line + "\n";
     ++count;
+  }
+  if (unreadable_dir) {
+    kept +=
+        "(the sandbox's user cannot read the framework's include directory: grade from a "
+        "checkout that every user may read, or where bubblewrap works)\n";
   }
   return kept;
 }

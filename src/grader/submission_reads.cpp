@@ -38,6 +38,13 @@ void add_both(std::vector<fs::path>& list, const fs::path& path) {
   if (!error && real != list.back()) list.push_back(real);
 }
 
+// A relative name without "..": what `#include "x.h"` of a missing header lists.
+bool is_plain_name(const std::string& file) {
+  const fs::path name(file);
+  return name.is_relative() &&
+         std::none_of(name.begin(), name.end(), [](const fs::path& part) { return part == ".."; });
+}
+
 }  // namespace
 
 std::optional<std::vector<std::string>> parse_dependencies(const std::string& text,
@@ -95,7 +102,11 @@ std::vector<std::string> refused_reads(const std::vector<std::string>& files,
     std::error_code error;
     const fs::path real = fs::canonical(spelled, error);
     std::error_code missing;
-    if (error && skip_missing && !fs::exists(fs::symlink_status(path, missing))) continue;
+    // A header not found is the compile's own error, unless it is named by a path that
+    // resolves differently in the compiler than here (absolute, "..", /proc/self/cwd).
+    if (error && skip_missing && is_plain_name(file) &&
+        !fs::exists(fs::symlink_status(path, missing)))
+      continue;
     if (error || !is_allowed(path, roots) || !is_allowed(real, roots)) {
       if (std::find(refused.begin(), refused.end(), path.string()) == refused.end())
         refused.push_back(path.string());

@@ -9,6 +9,8 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "grade_fixtures.h"
 #include "grader/submission_internal.h"
@@ -103,6 +105,27 @@ void check_no_quote(const GradeReport& report, const std::string& target) {
   CHECK(line.empty());
 }
 
+// Under unshare or rlimits, run as root, the compiler runs as the sandbox's own user, which
+// must reach this checkout's headers: below a folder closed to other users (a home of mode
+// 0700) no submission can compile so. Such a layout skips the grading cases, saying why.
+bool sandbox_user_reaches_checkout() {
+  if (sandbox_method() == SandboxMethod::Bubblewrap || geteuid() != 0) return true;
+  const fs::path src = fs::weakly_canonical(kSource / "src");
+  struct stat info {};
+  if (stat(src.c_str(), &info) != 0 || !(info.st_mode & S_IROTH)) return false;
+  for (fs::path dir = src; dir != dir.root_path(); dir = dir.parent_path()) {
+    if (stat(dir.c_str(), &info) != 0 || !(info.st_mode & S_IXOTH)) return false;
+  }
+  return true;
+}
+
+#define SKIP_UNLESS_SANDBOX_REACHES_CHECKOUT()                                            \
+  if (!sandbox_user_reaches_checkout()) {                                                 \
+    WARN("skipped under " << to_string(sandbox_method())                                  \
+                          << ": the sandbox's user cannot read this checkout's headers"); \
+    return;                                                                               \
+  }
+
 }  // namespace
 
 TEST_CASE("DGP_SANDBOX forces the method these tests run under", "[compile_reads][hostile]") {
@@ -125,6 +148,7 @@ TEST_CASE("DGP_SANDBOX forces the method these tests run under", "[compile_reads
 
 TEST_CASE("A compile that reads reference/ is refused with the file named",
           "[compile_reads][hostile]") {
+  SKIP_UNLESS_SANDBOX_REACHES_CHECKOUT();
   for (const Attack& attack : kAttacks) {
     DYNAMIC_SECTION(attack.submission) {
       TempDir dir;
@@ -141,6 +165,7 @@ TEST_CASE("A compile that reads reference/ is refused with the file named",
 }
 
 TEST_CASE("#line into a reference file: the errors quote none of it", "[compile_reads][hostile]") {
+  SKIP_UNLESS_SANDBOX_REACHES_CHECKOUT();
   // The errors point into flip.cpp; GCC shows no source lines and counts columns in bytes
   // for a submission, so it never opens the file to quote it.
   TempDir dir;
@@ -155,6 +180,7 @@ TEST_CASE("#line into a reference file: the errors quote none of it", "[compile_
 }
 
 TEST_CASE("#embed and a precompiled header by pragma do not build", "[compile_reads][hostile]") {
+  SKIP_UNLESS_SANDBOX_REACHES_CHECKOUT();
   // GCC 12 knows no #embed, and honours pch_preprocess only first in preprocessed input (the
   // forced include of track.h always comes first); a compiler that knows #embed lists the
   // file with the included ones, and is refused.
@@ -182,6 +208,7 @@ TEST_CASE("#embed and a precompiled header by pragma do not build", "[compile_re
 
 TEST_CASE("Probes that name a reference file without reading it build and gain nothing",
           "[compile_reads][hostile]") {
+  SKIP_UNLESS_SANDBOX_REACHES_CHECKOUT();
   TempDir dir;
   const GradeReport report = grade_local_ops(dir, "path_probes", false);
   INFO(report.build_output);
@@ -232,7 +259,13 @@ TEST_CASE("A file read is allowed by where it is spelled and where it really is"
   CHECK(refused((root / "link.h").string()));  // inside by name, outside in fact
   CHECK(refused("/proc/self/cwd/student/mine.cpp"));
   CHECK(refused((root / "missing.h").string()));  // the compile's own list: cannot be checked
-  CHECK_FALSE(refused((dir.path / "missing.h").string(), true));  // a scan's missing header
+  // A scan's missing header: its own compile error when named plainly; refused when named by a
+  // path that may resolve elsewhere in the compiler (the sandbox's /proc/self/cwd, "..").
+  CHECK_FALSE(refused("missing.h", true));
+  CHECK_FALSE(refused("sub/missing.h", true));
+  CHECK(refused((dir.path / "missing.h").string(), true));
+  CHECK(refused("../nowhere/missing.h", true));
+  CHECK(refused("/proc/self/cwd/../../../nowhere/reference/missing.h", true));
   CHECK(refused((dir.path / "secret" / "s.h").string(), true));
 }
 

@@ -41,6 +41,8 @@ inline Answered answered(const std::string& id) {
   return a;
 }
 
-inline Verdict judged(const Answered& a) { return judge_queries(a.test, a.input, a.items, a.result); }
+inline Verdict judged(const Answered& a) {
+  return judge_queries(a.test, a.input, a.items, a.result);
+}
 
 }  // namespace dgp::grader::a6_testing
