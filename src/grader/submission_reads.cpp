@@ -108,8 +108,9 @@ std::vector<std::string> refused_reads(const std::vector<std::string>& files,
         !fs::exists(fs::symlink_status(path, missing)))
       continue;
     if (error || !is_allowed(path, roots) || !is_allowed(real, roots)) {
-      if (std::find(refused.begin(), refused.end(), path.string()) == refused.end())
-        refused.push_back(path.string());
+      // /proc/self/cwd/.. means the compiler's folder, not what "/.." normalises to.
+      const std::string name = file.rfind("/proc/", 0) == 0 ? file : path.string();
+      if (std::find(refused.begin(), refused.end(), name) == refused.end()) refused.push_back(name);
     }
   }
   return refused;

@@ -74,8 +74,7 @@ const Attack kAttacks[] = {
      "@SOURCE_DIR@/reference/grading/a1_local_ops_hidden.cpp (#include)",
      "reference/grading/a1_local_ops_hidden.cpp"},
     {"include_proc_cwd", false,
-     "student/local_ops.cpp: refused: it reads @SOURCE_DIR@/reference/local_ops/helpers.h "
-     "(#include)",
+     "student/local_ops.cpp: refused: it reads /proc/self/cwd/",  // named as spelled
      "reference/local_ops/helpers.h"},
     {"asm_incbin", false,
      "student/local_ops.cpp: refused: it reads "
