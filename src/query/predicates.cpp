@@ -7,7 +7,7 @@
 //      component has the determinant's sign. No allocation.
 //   3. Otherwise GMP: every coordinate scaled to an integer by the smallest exponent among
 //      them (the determinants are homogeneous, so the sign is kept), then integer
-//      arithmetic: no rounding and no gcd work.
+//      arithmetic: no rounding and no gcd work, in per-thread scratch integers (orient3d).
 #include "query/predicates.h"
 
 #include <algorithm>
@@ -42,12 +42,25 @@ class ScaledIntegers {
       if (v != 0) min_exponent_ = std::min(min_exponent_, exponent_of(v));
   }
   mpz_class operator()(double v) const {
-    if (v == 0) return 0;
-    const int e = exponent_of(v);
-    mpz_class m(std::ldexp(v, -e));  // |m| < 2^53: exact
     mpz_class scaled;
-    mpz_mul_2exp(scaled.get_mpz_t(), m.get_mpz_t(), static_cast<mp_bitcnt_t>(e - min_exponent_));
+    set(scaled, v);
     return scaled;
+  }
+  // out = the integer for v, reusing out's storage.
+  void set(mpz_class& out, double v) const {
+    if (v == 0) {
+      out = 0;
+      return;
+    }
+    const int e = exponent_of(v);
+    mpz_set_d(out.get_mpz_t(), std::ldexp(v, -e));  // |m| < 2^53: exact
+    mpz_mul_2exp(out.get_mpz_t(), out.get_mpz_t(), static_cast<mp_bitcnt_t>(e - min_exponent_));
+  }
+  // out = the integer for x minus the one for y; `scratch` is overwritten.
+  void difference(mpz_class& out, double x, double y, mpz_class& scratch) const {
+    set(out, x);
+    set(scratch, y);
+    mpz_sub(out.get_mpz_t(), out.get_mpz_t(), scratch.get_mpz_t());
   }
 
  private:
@@ -117,12 +130,25 @@ int exact_orient3d(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c
   exact_calls.fetch_add(1, std::memory_order_relaxed);
   const double all[] = {a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z, d.x, d.y, d.z};
   const ScaledIntegers z(all);
-  const mpz_class bx = z(b.x) - z(a.x), by = z(b.y) - z(a.y), bz = z(b.z) - z(a.z);
-  const mpz_class cx = z(c.x) - z(a.x), cy = z(c.y) - z(a.y), cz = z(c.z) - z(a.z);
-  const mpz_class dx = z(d.x) - z(a.x), dy = z(d.y) - z(a.y), dz = z(d.z) - z(a.z);
-  const mpz_class det =
-      dx * (by * cz - bz * cy) + dy * (bz * cx - bx * cz) + dz * (bx * cy - by * cx);
-  return sgn(det);
+  // Per-thread scratch integers: after the first calls, no allocation (GMP's cost here was
+  // mostly initialising and freeing temporaries).
+  struct Scratch {
+    mpz_class b[3], c[3], d[3], minor, det, tmp;
+  };
+  thread_local Scratch s;
+  const glm::dvec3* const points[] = {&b, &c, &d};
+  mpz_class* const rows[] = {s.b, s.c, s.d};
+  for (int r = 0; r < 3; ++r)
+    for (int k = 0; k < 3; ++k) z.difference(rows[r][k], (*points[r])[k], a[k], s.tmp);
+  // det = dx (by cz - bz cy) + dy (bz cx - bx cz) + dz (bx cy - by cx)
+  s.det = 0;
+  for (int k = 0; k < 3; ++k) {
+    const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+    mpz_mul(s.minor.get_mpz_t(), s.b[k1].get_mpz_t(), s.c[k2].get_mpz_t());
+    mpz_submul(s.minor.get_mpz_t(), s.b[k2].get_mpz_t(), s.c[k1].get_mpz_t());
+    mpz_addmul(s.det.get_mpz_t(), s.d[k].get_mpz_t(), s.minor.get_mpz_t());
+  }
+  return sgn(s.det);
 }
 
 int exact_orient2d(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c) {

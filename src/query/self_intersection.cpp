@@ -150,8 +150,7 @@ bool meets_beyond_vertex(const glm::dvec3& v, const glm::dvec3& a, const glm::dv
                          bool second_flat) {
   if (first_flat) return leaves_vertex_into(v, a, c, d) || leaves_vertex_into(v, b, c, d);
   if (second_flat) return leaves_vertex_into(v, c, a, b) || leaves_vertex_into(v, d, a, b);
-  return segment_intersects_triangle(c, d, v, a, b, false) ||
-         segment_intersects_triangle(a, b, v, c, d, false);
+  return opposite_sides_meet(v, a, b, c, d);
 }
 
 // A point of both, off the shared corner si of s / ti of t where the geometry allows.

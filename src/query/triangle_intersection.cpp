@@ -78,9 +78,9 @@ bool coplanar_segment_meets_triangle(const glm::dvec3& s0, const glm::dvec3& s1,
          segments_meet_2d(p, q, b2, c2) || segments_meet_2d(p, q, c2, a2);
 }
 
+// The same with the sides of s0 and s1 (orient3d(a, b, c, s)) already known.
 bool proper_segment_meets_triangle(const glm::dvec3& s0, const glm::dvec3& s1, const glm::dvec3& a,
-                                   const glm::dvec3& b, const glm::dvec3& c) {
-  const int side0 = orient3d(a, b, c, s0), side1 = orient3d(a, b, c, s1);
+                                   const glm::dvec3& b, const glm::dvec3& c, int side0, int side1) {
   if (side0 * side1 > 0) return false;
   if (side0 == 0 && side1 == 0) return coplanar_segment_meets_triangle(s0, s1, a, b, c);
   if (s0 == s1) return coplanar_segment_meets_triangle(s0, s1, a, b, c);
@@ -88,6 +88,12 @@ bool proper_segment_meets_triangle(const glm::dvec3& s0, const glm::dvec3& s1, c
   // it passes no edge on the wrong side.
   const int e0 = orient3d(s0, s1, a, b), e1 = orient3d(s0, s1, b, c), e2 = orient3d(s0, s1, c, a);
   return (e0 >= 0 && e1 >= 0 && e2 >= 0) || (e0 <= 0 && e1 <= 0 && e2 <= 0);
+}
+
+bool proper_segment_meets_triangle(const glm::dvec3& s0, const glm::dvec3& s1, const glm::dvec3& a,
+                                   const glm::dvec3& b, const glm::dvec3& c) {
+  return proper_segment_meets_triangle(s0, s1, a, b, c, orient3d(a, b, c, s0),
+                                       orient3d(a, b, c, s1));
 }
 
 // Proper coplanar triangles overlap: an edge of one meets the other (which covers a corner
@@ -140,6 +146,8 @@ bool proper_triangles_meet(const glm::dvec3& p1, const glm::dvec3& q1, const glm
   const int dp1 = orient3d(p2, q2, r2, p1), dq1 = orient3d(p2, q2, r2, q1),
             dr1 = orient3d(p2, q2, r2, r1);
   if (dp1 * dq1 > 0 && dp1 * dr1 > 0) return false;
+  // Triangle 1 in triangle 2's plane: so is 2 in 1's (no need for three more exact zeros).
+  if (dp1 == 0 && dq1 == 0 && dr1 == 0) return coplanar_triangles_meet(p1, q1, r1, p2, q2, r2);
   const int dp2 = orient3d(p1, q1, r1, p2), dq2 = orient3d(p1, q1, r1, q2),
             dr2 = orient3d(p1, q1, r1, r2);
   if (dp2 * dq2 > 0 && dp2 * dr2 > 0) return false;
@@ -190,6 +198,20 @@ bool segment_intersects_triangle(const glm::dvec3& s0, const glm::dvec3& s1, con
                                  const glm::dvec3& b, const glm::dvec3& c, bool flat) {
   if (flat) return segment_meets_sides(s0, s1, a, b, c);
   return proper_segment_meets_triangle(s0, s1, a, b, c);
+}
+
+bool opposite_sides_meet(const glm::dvec3& v, const glm::dvec3& a, const glm::dvec3& b,
+                         const glm::dvec3& c, const glm::dvec3& d) {
+  const int side_c = orient3d(v, a, b, c), side_d = orient3d(v, a, b, d);
+  // In one plane, a and b lie in the plane of (v, c, d) too: their sides are zero.
+  if (side_c == 0 && side_d == 0)
+    return coplanar_segment_meets_triangle(c, d, v, a, b) ||
+           coplanar_segment_meets_triangle(a, b, v, c, d);
+  // Both corners strictly on one side (the common case) rejects without a call.
+  if (side_c * side_d <= 0 && proper_segment_meets_triangle(c, d, v, a, b, side_c, side_d))
+    return true;
+  const int side_a = orient3d(v, c, d, a), side_b = orient3d(v, c, d, b);
+  return side_a * side_b <= 0 && proper_segment_meets_triangle(a, b, v, c, d, side_a, side_b);
 }
 
 bool triangles_intersect(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& p2,

@@ -37,4 +37,11 @@ bool triangles_intersect(const glm::dvec3& p0, const glm::dvec3& p1, const glm::
 bool segment_intersects_triangle(const glm::dvec3& s0, const glm::dvec3& s1, const glm::dvec3& a,
                                  const glm::dvec3& b, const glm::dvec3& c, bool flat);
 
+// Proper triangles (v, a, b) and (v, c, d) sharing corner v: whether side c-d meets the
+// first triangle or side a-b the second. The same answer as the two
+// segment_intersects_triangle calls, with fewer exact predicates when the triangles are
+// coplanar [O(1)].
+bool opposite_sides_meet(const glm::dvec3& v, const glm::dvec3& a, const glm::dvec3& b,
+                         const glm::dvec3& c, const glm::dvec3& d);
+
 }  // namespace dgp::query

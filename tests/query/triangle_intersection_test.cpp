@@ -193,3 +193,29 @@ TEST_CASE("triangles_intersect: equals the side-by-side definition on grid trian
   CHECK(meeting < 3600);
   CHECK(coplanar_or_degenerate > 500);
 }
+
+TEST_CASE("opposite_sides_meet: equals its two segment tests, coplanar or not",
+          "[triangle_intersection]") {
+  const std::uint64_t seed = GENERATE(21u, 22u, 23u);
+  std::mt19937_64 rng(seed);
+  INFO("seed " << seed);
+  auto corner = [&](bool flat) {
+    return dvec3(double(rng() % 9), double(rng() % 9), flat ? 0.0 : double(rng() % 3));
+  };
+  int coplanar = 0, meeting = 0;
+  for (int k = 0; k < 6000; ++k) {
+    const bool flat = k % 2 == 0;  // all five corners in the plane z = 0
+    const dvec3 v = corner(flat), a = corner(flat), b = corner(flat), c = corner(flat),
+                d = corner(flat);
+    if (is_collinear(v, a, b) || is_collinear(v, c, d)) continue;  // proper triangles only
+    INFO("case " << k);
+    const bool expected =
+        segment_intersects_triangle(c, d, v, a, b) || segment_intersects_triangle(a, b, v, c, d);
+    REQUIRE(opposite_sides_meet(v, a, b, c, d) == expected);
+    coplanar += flat;
+    meeting += expected;
+  }
+  CHECK(coplanar > 1000);
+  CHECK(meeting > 300);
+  CHECK(meeting < coplanar);
+}
