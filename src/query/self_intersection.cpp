@@ -62,16 +62,15 @@ FanTriangles fan_triangles(const Mesh& mesh, const char* caller) {
 }
 
 // What a triangle adds to its positions (held by the BVH or the fan list): its corners'
-// vertices, its box and whether it has zero area.
+// vertices and whether it has zero area. Small on purpose: its box is recomputed from the
+// corners, cheaper than the memory for storing it.
 struct TriangleTag {
   std::array<Index, 3> v{kNoIndex, kNoIndex, kNoIndex};
   bool flat = false;
-  glm::dvec3 lo{0.0}, hi{0.0};
 };
 
 TriangleTag tag_of(const Triangle& t, const std::array<Index, 3>& corners) {
-  return {corners, is_collinear(t.a, t.b, t.c), glm::min(glm::min(t.a, t.b), t.c),
-          glm::max(glm::max(t.a, t.b), t.c)};
+  return {corners, is_collinear(t.a, t.b, t.c)};
 }
 
 MeshTriangle mesh_triangle(const Triangle& t, const TriangleTag& tag) {
@@ -93,9 +92,13 @@ std::vector<TriangleTag> tags_in_leaf_order(const TriangleBvh& bvh,
   return tags;
 }
 
-bool boxes_overlap(const TriangleTag& s, const TriangleTag& t) {
-  return !(s.hi.x < t.lo.x || t.hi.x < s.lo.x || s.hi.y < t.lo.y || t.hi.y < s.lo.y ||
-           s.hi.z < t.lo.z || t.hi.z < s.lo.z);
+bool boxes_overlap(const Triangle& s, const Triangle& t) {
+  const glm::dvec3 s_lo = glm::min(glm::min(s.a, s.b), s.c),
+                   s_hi = glm::max(glm::max(s.a, s.b), s.c);
+  const glm::dvec3 t_lo = glm::min(glm::min(t.a, t.b), t.c),
+                   t_hi = glm::max(glm::max(t.a, t.b), t.c);
+  return !(s_hi.x < t_lo.x || t_hi.x < s_lo.x || s_hi.y < t_lo.y || t_hi.y < s_lo.y ||
+           s_hi.z < t_lo.z || t_hi.z < s_lo.z);
 }
 
 // Two triangles sharing the edge e0-e1, third corners t and s: folded flat onto each other.
@@ -229,7 +232,7 @@ void sort_pairs(std::vector<FacePair>& pairs) {
 // Adds the pair of triangles s and t when their faces differ and meet beyond what they share.
 void test_self_pair(const Triangle& s, const TriangleTag& s_tag, const Triangle& t,
                     const TriangleTag& t_tag, std::vector<FacePair>& pairs) {
-  if (s.face == t.face || !boxes_overlap(s_tag, t_tag)) return;
+  if (s.face == t.face || !boxes_overlap(s, t)) return;
   glm::dvec3 point{0.0};
   if (!faces_meet(mesh_triangle(s, s_tag), mesh_triangle(t, t_tag), point)) return;
   pairs.push_back({std::min(s.face, t.face), std::max(s.face, t.face), point});
@@ -273,7 +276,7 @@ std::vector<FacePair> intersections(const Mesh& a, const Mesh& b) {
   const std::vector<TriangleTag> tags_a = tags_in_leaf_order(bvh_a, fan_a.corners);
   const std::vector<TriangleTag> tags_b = tags_in_leaf_order(bvh_b, fan_b.corners);
   bvh_a.for_each_leaf_pair(bvh_b, [&](Index k, Index l) {
-    if (!boxes_overlap(tags_a[k], tags_b[l])) return;
+    if (!boxes_overlap(bvh_a.leaf_triangle(k), bvh_b.leaf_triangle(l))) return;
     const MeshTriangle s = mesh_triangle(bvh_a.leaf_triangle(k), tags_a[k]);
     const MeshTriangle t = mesh_triangle(bvh_b.leaf_triangle(l), tags_b[l]);
     if (!triangles_intersect(s.p[0], s.p[1], s.p[2], s.flat, t.p[0], t.p[1], t.p[2], t.flat))
