@@ -92,7 +92,7 @@ std::vector<TriangleTag> tags_in_leaf_order(const TriangleBvh& bvh,
   return tags;
 }
 
-bool boxes_overlap(const Triangle& s, const Triangle& t) {
+inline bool boxes_overlap(const Triangle& s, const Triangle& t) {
   const glm::dvec3 s_lo = glm::min(glm::min(s.a, s.b), s.c),
                    s_hi = glm::max(glm::max(s.a, s.b), s.c);
   const glm::dvec3 t_lo = glm::min(glm::min(t.a, t.b), t.c),
