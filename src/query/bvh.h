@@ -97,6 +97,9 @@ class TriangleBvh {
   const Triangle& leaf_triangle(std::size_t k) const { return triangles_[k]; }
 
  private:
+  // Both walks above: `same` when `other` is this tree, so that a node meets itself.
+  template <class OnPair>
+  void walk_leaf_pairs(const TriangleBvh& other, bool same, OnPair&& on) const;
   struct Node {
     glm::dvec3 lo{0.0}, hi{0.0};
     std::uint32_t index = 0;  // inner: right child (left is the next node); leaf: first

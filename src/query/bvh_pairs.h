@@ -27,14 +27,24 @@ double size(const Node& n) {
 
 template <class OnPair>
 void TriangleBvh::for_each_leaf_pair(OnPair&& on) const {
-  if (nodes_.empty()) return;
+  walk_leaf_pairs(*this, true, on);
+}
+
+template <class OnPair>
+void TriangleBvh::for_each_leaf_pair(const TriangleBvh& other, OnPair&& on) const {
+  walk_leaf_pairs(other, false, on);
+}
+
+template <class OnPair>
+void TriangleBvh::walk_leaf_pairs(const TriangleBvh& other, bool same, OnPair&& on) const {
+  if (nodes_.empty() || other.nodes_.empty()) return;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> stack{{0, 0}};
   while (!stack.empty()) {
     const auto [i, j] = stack.back();
     stack.pop_back();
     const Node& x = nodes_[i];
-    const Node& y = nodes_[j];
-    if (i == j) {
+    const Node& y = other.nodes_[j];
+    if (same && i == j) {  // a node against itself: each pair of its triangles once
       if (x.count > 0) {
         for (std::uint32_t k = x.index; k < x.index + x.count; ++k)
           for (std::uint32_t l = k + 1; l < x.index + x.count; ++l) on(k, l);
@@ -52,30 +62,6 @@ void TriangleBvh::for_each_leaf_pair(OnPair&& on) const {
     } else if (y.count > 0 ||
                (x.count == 0 && bvh_pairs_detail::size(x) >= bvh_pairs_detail::size(y))) {
       stack.push_back({i + 1, j});  // descend x (the larger one when both are inner)
-      stack.push_back({x.index, j});
-    } else {
-      stack.push_back({i, j + 1});
-      stack.push_back({i, y.index});
-    }
-  }
-}
-
-template <class OnPair>
-void TriangleBvh::for_each_leaf_pair(const TriangleBvh& other, OnPair&& on) const {
-  if (nodes_.empty() || other.nodes_.empty()) return;
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> stack{{0, 0}};
-  while (!stack.empty()) {
-    const auto [i, j] = stack.back();
-    stack.pop_back();
-    const Node& x = nodes_[i];
-    const Node& y = other.nodes_[j];
-    if (bvh_pairs_detail::disjoint(x, y)) continue;
-    if (x.count > 0 && y.count > 0) {
-      for (std::uint32_t k = x.index; k < x.index + x.count; ++k)
-        for (std::uint32_t l = y.index; l < y.index + y.count; ++l) on(k, l);
-    } else if (y.count > 0 ||
-               (x.count == 0 && bvh_pairs_detail::size(x) >= bvh_pairs_detail::size(y))) {
-      stack.push_back({i + 1, j});
       stack.push_back({x.index, j});
     } else {
       stack.push_back({i, j + 1});
